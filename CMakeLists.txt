@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.20)
+project(RAYCASTR LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# The portable core: the same files build RAYCASTR.EXE and the host library.
+set(CORE_SOURCES
+    src/text.cpp
+    src/reader.cpp
+    src/rtlib.cpp
+    src/game.cpp)
+
+# ---- host ------------------------------------------------------------------
+add_library(rc_core STATIC ${CORE_SOURCES} src/host/platform.cpp)
+target_include_directories(rc_core PUBLIC src)
+target_compile_options(rc_core PRIVATE -Wall -Wextra)
+add_executable(raycastr-host src/host/main.cpp)
+target_link_libraries(raycastr-host rc_core)
+
+# ---- DOS -------------------------------------------------------------------
+include(cmake/dos.cmake)
+dos_executable(NAME RAYCASTR.EXE
+    SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp
+    NOBUILTIN src/dos/rt.cpp
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm)
+
+# ---- tests -----------------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,148 @@
+; keyboard.asm -- int 9 key-state handler and the Ctrl-Break/Ctrl-C hooks.
+;
+; kb_state[i] = 1 while key i is held; kb_hit[i] = 1 once it was pressed,
+; until plat::key_hit() reads it (a tap shorter than a frame is not lost).  i = scancode & 7Fh, or'ed with 80h
+; when the code followed an E0 prefix (grey arrows, right Ctrl ...).  E1
+; sequences (Pause) are swallowed.  The BIOS handler is never chained, so
+; its type-ahead buffer never fills and never beeps.  Ctrl+Break and Ctrl+C
+; set kb_break; so do int 1Bh (BIOS) and int 23h (DOS), which simply return.
+BITS 16
+CPU 386
+
+extern dgroup_seg
+global kb_state, kb_hit, kb_break
+global asm_input_install, asm_input_restore
+
+CTRL      equ 1Dh                       ; left Ctrl; right Ctrl = E0 1D
+KEY_C     equ 2Eh
+BREAK_KEY equ 0C6h                      ; E0 46: Break while Ctrl is held
+
+section .text
+; ---------------------------------------------------------------------------
+; int 9: one byte from the keyboard controller per interrupt
+kb_isr:
+        push    ax
+        push    bx
+        push    ds
+        mov     ds,[word cs:dgroup_seg] ; ds = DGROUP
+        in      al,60h                  ; al = scancode byte
+        cmp     al,0E0h                 ; if (al == 0xE0) prefix = 0x80
+        je      short @@e0
+        cmp     al,0E1h                 ; if (al == 0xE1) skip = 5 bytes
+        je      short @@e1
+        cmp     [byte kb_skip],0        ; inside a Pause sequence?
+        jne     short @@skip
+        movzx   bx,al
+        and     bl,7Fh                  ; bx = code & 0x7F
+        or      bl,[byte kb_prefix]     ;    | prefix
+        mov     [byte kb_prefix],0      ; prefix = 0
+        shr     al,7                    ; al = released
+        xor     al,1                    ; al = pressed
+        mov     [byte kb_state+bx],al   ; kb_state[bx] = pressed
+        jz      short @@eoi             ; releases need no more checks
+        mov     [byte kb_hit+bx],al     ; kb_hit[bx] = 1 until read
+        cmp     bl,BREAK_KEY            ; Ctrl+Break or Ctrl+C?
+        je      short @@ctrl
+        cmp     bl,KEY_C
+        jne     short @@eoi
+@@ctrl: mov     al,[byte kb_state+CTRL] ; al = left Ctrl | right Ctrl
+        or      al,[byte kb_state+80h+CTRL]
+        or      [byte kb_break],al      ; kb_break |= ctrl held
+        jmp     short @@eoi
+@@e0:   mov     [byte kb_prefix],80h    ; next code is an E0 key
+        jmp     short @@eoi
+@@e1:   mov     [byte kb_skip],5        ; E1 1D 45 E1 9D C5: drop the rest
+        jmp     short @@eoi
+@@skip: dec     [byte kb_skip]          ; --skip
+@@eoi:  mov     al,20h                  ; non-specific EOI to the master PIC
+        out     20h,al
+        pop     ds
+        pop     bx
+        pop     ax
+        iret
+
+; int 1Bh (BIOS Ctrl-Break) and int 23h (DOS Ctrl-C): note it, carry on
+break_isr:
+        push    ds
+        mov     ds,[word cs:dgroup_seg]
+        mov     [byte kb_break],1       ; kb_break = 1
+        pop     ds
+        iret
+
+; ---------------------------------------------------------------------------
+; Vector bookkeeping: old_vec[k] = previous handler of vec_num[k]
+; void hook(al = vector, dx = handler, si = slot)
+hook:
+        push    es
+        mov     ah,35h                  ; es:bx = old vector
+        int     21h
+        mov     [word cs:si],bx         ; slot = old vector
+        mov     [word cs:si+2],es
+        push    ds
+        push    cs
+        pop     ds                      ; ds:dx = new handler
+        mov     ah,25h
+        int     21h
+        pop     ds
+        pop     es
+        ret
+
+; void unhook(al = vector, si = slot): only if hooked, then slot = 0
+unhook:
+        cmp     [dword cs:si],0         ; never hooked (or already restored)?
+        je      short @@done
+        push    ds
+        lds     dx,[cs:si]        ; ds:dx = old vector
+        mov     ah,25h
+        int     21h
+        pop     ds
+        mov     [dword cs:si],0         ; slot = 0: restore only once
+@@done: ret
+
+; extern "C" void asm_input_install(void)
+asm_input_install:
+        push    ebx
+        push    esi
+        mov     al,23h                  ; Ctrl-C first: DOS must not kill us
+        mov     dx,break_isr
+        mov     si,old23
+        call    hook
+        mov     al,1Bh
+        mov     dx,break_isr
+        mov     si,old1B
+        call    hook
+        mov     al,09h
+        mov     dx,kb_isr
+        mov     si,old09
+        call    hook
+        pop     esi
+        pop     ebx
+        o32 ret
+
+; extern "C" void asm_input_restore(void)  -- idempotent
+asm_input_restore:
+        push    esi
+        mov     al,09h
+        mov     si,old09
+        call    unhook
+        mov     al,1Bh
+        mov     si,old1B
+        call    unhook
+        mov     al,23h
+        mov     si,old23
+        call    unhook
+        pop     esi
+        o32 ret
+
+old09:  dd 0                            ; previous int 9 handler
+old1B:  dd 0                            ; previous int 1Bh handler
+old23:  dd 0                            ; previous int 23h handler
+
+section .bss
+kb_state:  resb 256                     ; held keys, see keys.h
+kb_hit:    resb 256                     ; pressed since last asked
+kb_break:  resb 1                       ; Ctrl-Break / Ctrl-C seen
+kb_prefix: resb 1                       ; 80h after an E0 byte
+kb_skip:   resb 1                       ; bytes left of an E1 sequence
+
+section .note.GNU-stack noalloc noexec nowrite progbits

@@ -1,0 +1,98 @@
+; start.asm -- RAYCASTR.EXE entry: CPU check, segments, BSS, memory, C++.
+; Assembled with `nasm -t -f elf32` (TASM-compatible operands).
+;
+; Loaded by DOS with CS:IP and SS:SP from the MZ header (SS = DGROUP, the
+; linker script puts .data/.bss/stack there) and DS = ES = PSP.
+; C++ (clang -m16) calls with `calll`: arguments at [esp+4], [esp+8] ...,
+; each a 32-bit slot; routines return with `o32 ret`, result in EAX, and keep
+; EBX ESI EDI EBP DS ES FS GS; DF clear.
+BITS 16
+CPU 386
+
+extern cxx_start                        ; int cxx_start(void): ctors + main
+extern __bss_start, __bss_end, __stack_top, __prog_paras
+
+global _start, asm_exit, dgroup_seg, psp_seg
+
+section .startup progbits alloc exec nowrite align=16
+_start:
+        mov     bx,es                   ; bx = PSP segment
+        mov     ax,ss                   ; ax = DGROUP
+        mov     ds,ax                   ; ds = DGROUP (messages below)
+        mov     [word cs:dgroup_seg],ax ; ISRs find DGROUP through cs
+
+        ; ---- refuse an 8086/186/286: FLAGS bits 12-15 tell them apart ----
+        pushf                           ; flags = FLAGS
+        pop     ax
+        and     ax,0FFFh                ; try to clear bits 12..15
+        push    ax
+        popf
+        pushf
+        pop     ax
+        and     ax,0F000h               ; 8086/186 keep them all set
+        cmp     ax,0F000h
+        je      short @@not386
+        or      ax,7000h                ; try to set IOPL/NT
+        push    ax
+        popf
+        pushf
+        pop     ax
+        test    ax,7000h                ; a real-mode 286 keeps them clear
+        jz      short @@not386
+
+        ; ---- 386: 32-bit registers clean, ESP upper half zero -----------
+        cli
+        mov     esp,__stack_top         ; esp = top of DGROUP stack
+        sti
+        cld                             ; DF = 0 for all C++ string ops
+        xor     ebp,ebp
+        push    ds
+        pop     es                      ; es = ds = ss (compiler assumption)
+        mov     [psp_seg],bx            ; psp_seg = PSP (.data, not .bss)
+
+        ; ---- zero .bss ---------------------------------------------------
+        mov     di,__bss_start          ; di = first bss byte
+        mov     cx,__bss_end
+        sub     cx,di                   ; cx = bss size (multiple of 16)
+        shr     cx,1                    ; in words
+        xor     ax,ax
+        rep     stosw                   ; memset(bss, 0, size)
+
+        ; ---- give DOS back everything past the stack (int 21h/4Ah) -------
+        mov     es,[psp_seg]            ; es = block to resize (PSP)
+        mov     bx,__prog_paras         ; bx = paragraphs PSP..stack top
+        mov     ah,4Ah
+        int     21h                     ; resize; always shrinks, cannot fail
+        push    ds
+        pop     es                      ; es = DGROUP again
+        xor     eax,eax
+        xor     ebx,ebx
+        xor     ecx,ecx
+        xor     edx,edx
+        xor     esi,esi
+        xor     edi,edi
+        call    dword cxx_start         ; eax = cxx_start()
+@@exit:
+        mov     ah,4Ch                  ; exit(al)
+        int     21h
+
+@@not386:
+        mov     dx,msg386               ; ds:dx = "$"-terminated message
+        mov     ah,9
+        int     21h                     ; print it (text mode untouched)
+        mov     ax,4CFFh                ; errorlevel 255
+        int     21h
+
+; [[noreturn]] void asm_exit(int code)  -- after plat::exit closed services
+asm_exit:
+        mov     eax,[esp+4]             ; al = code
+        mov     ah,4Ch
+        int     21h
+
+dgroup_seg: dw 0                        ; DGROUP paragraph, for ISRs
+
+section .data
+psp_seg: dw 0
+msg386: db 'RAYCASTR needs a 386 or better.', 13, 10, '$'
+
+section .note.GNU-stack noalloc noexec nowrite progbits

@@ -1,0 +1,62 @@
+# dos.cmake -- builds RAYCASTR.EXE: clang++ -m16 for every C++ file, nasm -t
+# for every .asm file, GNU ld with src/dos/raycastr.ld, objcopy to MZ.
+find_program(DOS_CXX clang++ REQUIRED)
+find_program(NASM nasm REQUIRED)
+find_program(GNU_LD ld REQUIRED)
+find_program(OBJCOPY objcopy REQUIRED)
+
+set(DOS_CXXFLAGS
+    -m16 -march=i386 -mno-80387 -ffreestanding -fno-pic -fno-pie
+    -fno-stack-protector -fcf-protection=none -fno-asynchronous-unwind-tables
+    -fno-unwind-tables -fno-common -fno-delete-null-pointer-checks
+    -ffunction-sections -fdata-sections -nostdlib -nostdinc -mstack-alignment=4
+    -Os -std=c++17 -fno-exceptions -fno-rtti -fno-threadsafe-statics
+    -Wall -Wextra -Werror -DRC_DOS=1)
+
+set(DOS_OBJ_DIR ${CMAKE_BINARY_DIR}/dos)
+file(MAKE_DIRECTORY ${DOS_OBJ_DIR})
+
+# dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>])
+function(dos_executable)
+  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN" ${ARGN})
+  set(objs)
+  foreach(src IN LISTS D_SOURCES D_NOBUILTIN)
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/${src})
+    string(REPLACE "/" "_" tag ${rel})
+    set(obj ${DOS_OBJ_DIR}/${tag}.o)
+    set(extra)
+    if(src IN_LIST D_NOBUILTIN)
+      set(extra -fno-builtin)
+    endif()
+    add_custom_command(OUTPUT ${obj}
+      COMMAND ${DOS_CXX} ${DOS_CXXFLAGS} ${extra} -MD -MF ${obj}.d
+              -c ${CMAKE_SOURCE_DIR}/${src} -o ${obj}
+      DEPENDS ${CMAKE_SOURCE_DIR}/${src}
+      DEPFILE ${obj}.d
+      COMMENT "clang++ -m16 ${rel}" VERBATIM)
+    list(APPEND objs ${obj})
+  endforeach()
+  foreach(src IN LISTS D_ASM)
+    get_filename_component(base ${src} NAME_WE)
+    set(obj ${DOS_OBJ_DIR}/asm_${base}.o)
+    add_custom_command(OUTPUT ${obj}
+      COMMAND ${NASM} -t -f elf32 -w+all -Werror -I${CMAKE_SOURCE_DIR}/asm/
+              -MD ${obj}.d ${CMAKE_SOURCE_DIR}/${src} -o ${obj}
+      DEPENDS ${CMAKE_SOURCE_DIR}/${src}
+      DEPFILE ${obj}.d
+      COMMENT "nasm -t ${src}" VERBATIM)
+    list(APPEND objs ${obj})
+  endforeach()
+  set(exe ${CMAKE_BINARY_DIR}/${D_NAME})
+  set(elf ${DOS_OBJ_DIR}/${D_NAME}.elf)
+  set(map ${DOS_OBJ_DIR}/${D_NAME}.map)
+  set(script ${CMAKE_SOURCE_DIR}/src/dos/raycastr.ld)
+  add_custom_command(OUTPUT ${exe}
+    COMMAND ${GNU_LD} -m elf_i386 -T ${script} --gc-sections --oformat elf32-i386
+            -Map=${map} -o ${elf} ${objs}
+    COMMAND ${OBJCOPY} -O binary ${elf} ${exe}
+    COMMAND ${CMAKE_COMMAND} -DMAP=${map} -DEXE=${exe} -P ${CMAKE_SOURCE_DIR}/cmake/segsizes.cmake
+    DEPENDS ${objs} ${script} ${CMAKE_SOURCE_DIR}/cmake/segsizes.cmake
+    COMMENT "ld + objcopy -> ${D_NAME}" VERBATIM)
+  add_custom_target(${D_NAME}_exe ALL DEPENDS ${exe})
+endfunction()

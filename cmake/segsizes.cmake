@@ -1,0 +1,17 @@
+# segsizes.cmake -- prints the EXE size and its segments from the ld map file,
+# so that growth toward the 64 KB limits is visible in every build.
+file(READ ${MAP} map)
+get_filename_component(name ${EXE} NAME)
+file(SIZE ${EXE} exe_size)
+set(line "${name}: ${exe_size} bytes;")
+foreach(sec text data bss)
+  if(map MATCHES "\n\\.${sec}[ \t\n]+0x[0-9a-f]+[ \t]+0x([0-9a-f]+)")
+    math(EXPR size "0x${CMAKE_MATCH_1}" OUTPUT_FORMAT DECIMAL)
+    string(APPEND line " .${sec} ${size}")
+  endif()
+endforeach()
+if(map MATCHES "0x([0-9a-f]+)[ \t]+__stack_top = ")
+  math(EXPR top "0x${CMAKE_MATCH_1}" OUTPUT_FORMAT DECIMAL)
+  string(APPEND line "; DGROUP ${top} of 65520 (code limit 65536)")
+endif()
+message(STATUS "${line}")

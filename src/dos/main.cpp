@@ -1,0 +1,30 @@
+// main.cpp (DOS) -- splits the PSP command tail into arguments and runs the
+// program.  Everything after this goes through the platform seam.
+#include "../game.h"
+#include "../seg.h"
+
+extern "C" u16 psp_seg;
+
+static char tail[128];
+static const char *argv_buf[32];
+
+int dos_main()
+{
+    __asm__ volatile("movw %0, %%fs" : : "rm"(psp_seg) : "memory");
+    const u8 __seg_fs *psp = (const u8 __seg_fs *)0;
+    u8 n = psp[0x80];                           // tail length, then the text
+    if (n > 126) n = 126;
+    for (u8 i = 0; i < n; ++i) tail[i] = (char)psp[0x81 + i];
+    tail[n] = 0;
+
+    int argc = 0;
+    argv_buf[argc++] = "RAYCASTR";
+    for (char *p = tail; *p && argc < 31;) {
+        while (*p == ' ' || *p == '\t') *p++ = 0;
+        if (!*p) break;
+        argv_buf[argc++] = p;
+        while (*p && *p != ' ' && *p != '\t') ++p;
+    }
+    argv_buf[argc] = nullptr;
+    return game_main(argc, argv_buf);
+}

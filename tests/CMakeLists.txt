@@ -1,0 +1,5 @@
+find_package(GTest REQUIRED)
+add_executable(unit_tests unit/test_rtlib.cpp unit/test_text.cpp)
+target_link_libraries(unit_tests rc_core GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(unit_tests)
