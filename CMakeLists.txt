@@ -31,3 +31,7 @@ dos_executable(NAME RAYCASTR.EXE
 # ---- tests -----------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)
+
+# The build tree is what DOSBox mounts as C: RAYCASTR.EXE plus data/.
+add_custom_target(stage_data ALL
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/data ${CMAKE_BINARY_DIR}/data)

@@ -7,8 +7,14 @@
 
 static void say(const Text &t) { plat::con_write(t.c_str(), t.size()); }
 
-int game_main(int, const char **)
+int game_main(int argc, const char **argv)
 {
+    i32 max_frames = -1;                 // /FRAMES:n: stop after n frames
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i] + 8;
+        if (!starts_nocase(argv[i], "/FRAMES:") || !parse_int(a, &max_frames) || *a || max_frames < 0)
+            plat::die("RAYCASTR: unknown switch", 1);
+    }
     Far frame;
     if (!plat::far_alloc(VIEW_W * VIEW_H, &frame)) plat::die("RAYCASTR: not enough memory", 8);
     u32 mem = plat::free_kb();
@@ -21,7 +27,7 @@ int game_main(int, const char **)
     u8 AUX *v = aux_ptr<u8>(vid);
     for (int i = 0; i < SCREEN_W * SCREEN_H; ++i) v[i] = 1;
     u32 frames = 0, t0 = plat::ticks();
-    while (!plat::key_hit(key::ESC) && !plat::break_requested()) {
+    while (!plat::key_hit(key::ESC) && !plat::break_requested() && (i32)frames != max_frames) {
         u8 FRAME *f = frame_ptr<u8>(frame);
         for (int y = 0; y < VIEW_H; ++y)
             for (int x = 0; x < VIEW_W; ++x) f[y * VIEW_W + x] = (u8)(x + y + frames);
