@@ -12,6 +12,7 @@ set(CORE_SOURCES
     src/text.cpp
     src/reader.cpp
     src/rtlib.cpp
+    src/scene.cpp
     src/pcx.cpp
     src/game.cpp)
 
