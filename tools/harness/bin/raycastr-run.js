@@ -1,0 +1,67 @@
+#!/usr/bin/env node
+// raycastr-run -- runs RAYCASTR.EXE once in an emulator and prints its output
+// and errorlevel.  Files it writes can be fetched (PCX converted to PNG).
+"use strict";
+const fs = require("fs");
+const path = require("path");
+const { parseArgs } = require("util");
+const harness = require("../lib");
+
+const USAGE = `usage: raycastr-run --exe RAYCASTR.EXE [--data DIR] [--args "/FRAMES:30"]
+  [--emulator dosbox-x|dosbox074] [--cputype 386] [--cycles "fixed 3000"]
+  [--keys script.json | --keys '[{"wait":2000},{"hold":"ESC"}]']
+  [--shot final.png] [--get NAME[=HOSTFILE]]... [--timeout SECONDS] [--quiet]
+Key script steps: press/release/hold (+ms)/wait/waitFor (+timeout)/shot; a
+shot step's name is the PNG file it is saved to.  --get SHOT.PCX=out.png
+converts a PCX to PNG.  Exits 0 when the run completed (whatever errorlevel).`;
+
+function options() {
+  const { values } = parseArgs({
+    options: {
+      exe: { type: "string" }, data: { type: "string" }, args: { type: "string", default: "" },
+      emulator: { type: "string", default: "dosbox-x" }, cputype: { type: "string", default: "386" },
+      cycles: { type: "string", default: "fixed 3000" }, keys: { type: "string" },
+      shot: { type: "string" }, get: { type: "string", multiple: true, default: [] },
+      timeout: { type: "string", default: "60" }, quiet: { type: "boolean", default: false },
+      help: { type: "boolean", default: false },
+    },
+  });
+  if (values.help || !values.exe) { console.error(USAGE); process.exit(values.help ? 0 : 2); }
+  return values;
+}
+
+function keyScript(arg) {
+  if (!arg) return [];
+  return JSON.parse(arg.trim().startsWith("[") ? arg : fs.readFileSync(arg, "utf8"));
+}
+
+function saveFile(name, buf, dest) {
+  const out = dest || name;
+  const isPcxToPng = /\.png$/i.test(out) && /\.pcx$/i.test(name);
+  fs.writeFileSync(out, isPcxToPng ? harness.pcxToPng(buf) : buf);
+  console.log(`saved ${name} -> ${out}`);
+}
+
+function savePng(shot, file) {
+  const out = /\.png$/i.test(file) ? file : `${file}.png`;
+  fs.mkdirSync(path.dirname(path.resolve(out)), { recursive: true });
+  fs.writeFileSync(out, harness.encodePng(shot));
+  console.log(`screenshot ${shot.width}x${shot.height} -> ${out}`);
+}
+
+async function main() {
+  const o = options();
+  const gets = o.get.map((g) => g.split("="));
+  const result = await harness.run({
+    exe: o.exe, data: o.data, args: o.args, emulator: o.emulator, cputype: o.cputype,
+    cycles: o.cycles, keys: keyScript(o.keys), timeoutMs: Number(o.timeout) * 1000,
+    readFiles: gets.map(([name]) => name), finalShot: Boolean(o.shot),
+  });
+  if (!o.quiet) for (const line of result.lines) console.log(line);
+  for (const shot of result.shots) savePng(shot, shot.name === "final" ? o.shot : shot.name);
+  for (const [name, dest] of gets) saveFile(name, result.files[name], dest);
+  console.log(`errorlevel: ${result.errorlevel}`);
+  console.log(`(${result.emulator}, ${(result.wallMs / 1000).toFixed(1)} s wall)`);
+}
+
+main().then(() => process.exit(0), (e) => { console.error(`raycastr-run: ${e.message}`); process.exit(2); });

@@ -1,0 +1,42 @@
+// batch.js -- the RUN.BAT both emulators execute.  DOS shells have no
+// %errorlevel%, but `if errorlevel N` is true for every level >= N, so an
+// ascending chain of them leaves the exact level in %EL%.  Markers delimit the
+// program's own output and prove the shell carried on after it.
+"use strict";
+
+const MARK_RUN = "@@RUN@@";
+const MARK_END = "@@END@@";
+const EL_RE = /@@EL=(\d+)@@/;
+
+// logFile: append everything to that file instead of the console (DOSBox 0.74
+// has no console the harness can read).
+function makeBatch({ program, args = "", logFile = null }) {
+  const to = logFile ? ` >> ${logFile}` : "";
+  const lines = ["@echo off", `echo ${MARK_RUN}${to}`, "set EL=0", `${program} ${args}${to}`];
+  for (let n = 1; n < 256; n++) lines.push(`if errorlevel ${n} set EL=${n}`);
+  lines.push(`echo @@EL=%EL%@@${to}`, `echo ${MARK_END}${to}`);
+  return lines.join("\r\n") + "\r\n";
+}
+
+// Console text with ANSI sequences and carriage returns removed.
+function cleanText(raw) {
+  return raw.replace(/\x1b\[[0-9;?]*[A-Za-z]/g, "").replace(/\r/g, "");
+}
+
+// Splits the cleaned console into the program's lines, its errorlevel and
+// whether the shell ran the commands after it.
+function parseConsole(raw) {
+  const text = cleanText(raw);
+  const start = text.indexOf(MARK_RUN + "\n");
+  if (start < 0) return { lines: [], errorlevel: null, shellContinued: false };
+  const body = text.slice(start + MARK_RUN.length + 1);
+  const el = EL_RE.exec(body);
+  const own = el ? body.slice(0, el.index) : body;
+  return {
+    lines: own === "" ? [] : own.replace(/\n$/, "").split("\n"),
+    errorlevel: el ? Number(el[1]) : null,
+    shellContinued: body.includes(MARK_END + "\n"),
+  };
+}
+
+module.exports = { makeBatch, cleanText, parseConsole, MARK_END };

@@ -1,0 +1,126 @@
+// dosboxx.js -- runs a program in DOSBox-X (wasm, npm "emulators" 8.4.2)
+// inside this Node process, plays a key script, collects the console.
+"use strict";
+const path = require("path");
+const { makeBatch, cleanText, parseConsole, MARK_END } = require("./batch");
+const { driveFiles } = require("./files");
+const { keyCode, checkScript } = require("./keys");
+
+let emulators = null;
+function loadEmulators() {
+  if (emulators) return emulators;
+  // screenshot() builds an ImageData, which Node lacks.
+  global.ImageData ??= class { constructor(d, w, h) { this.data = d; this.width = w; this.height = h; } };
+  const entry = require.resolve("emulators/dist/emulators.js");
+  require(entry);
+  emulators = global.emulators;
+  emulators.pathPrefix = path.dirname(entry) + "/";
+  return emulators;
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+function dosboxConf({ cputype, cycles }) {
+  return `[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
+    "[autoexec]\nmount c .\nc:\nRUN.BAT\n";
+}
+
+async function runDosboxX(opts) {
+  const { exe, data, args = "", cputype = "386", cycles = "fixed 3000",
+    keys = [], timeoutMs = 60000, readFiles = [], finalShot = false } = opts;
+  checkScript(keys);
+  const t0 = Date.now();
+  const program = path.basename(exe).toUpperCase();
+  const files = driveFiles(exe, data);
+  files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args })) });
+  const ci = await loadEmulators().dosboxXNode([
+    ...files.map((f) => ({ path: f.path, contents: new Uint8Array(f.contents) })),
+    { dosboxConf: dosboxConf({ cputype, cycles }), jsdosConf: { version: "8.4.2" } },
+  ]);
+  const run = new Session(ci, opts.onOutput);
+  try {
+    await withTimeout(run.play(keys).then(() => run.ended), timeoutMs, () => run.partial());
+    const result = { emulator: "dosbox-x", ...parseConsole(run.raw), raw: run.raw,
+      shots: run.shots, frameSizes: run.frameSizes, files: {} };
+    if (finalShot) result.shots.push(await run.shot("final"));
+    for (const name of readFiles) result.files[name] = await readBack(ci, name);
+    result.wallMs = Date.now() - t0;
+    return result;
+  } finally {
+    await Promise.race([ci.exit().catch(() => {}), sleep(3000)]);
+  }
+}
+
+// One emulator instance: its console so far, screenshots, video sizes seen.
+class Session {
+  constructor(ci, onOutput) {
+    this.ci = ci;
+    this.raw = "";
+    this.shots = [];
+    this.frameSizes = [];
+    this.waiters = [];
+    this.ended = new Promise((resolve) => this.waitFor(MARK_END, resolve));
+    ci.events().onStdout((m) => {
+      this.raw += m;
+      if (onOutput) onOutput(m);
+      const pending = [];
+      for (const w of this.waiters) (this.seen(w.text) ? w.resolve() : pending.push(w));
+      this.waiters = pending;
+    });
+    ci.events().onFrameSize((w, h) => this.frameSizes.push([w, h]));
+  }
+
+  seen(text) { return cleanText(this.raw).includes(text); }
+
+  waitFor(text, resolve) {
+    if (this.seen(text)) resolve();
+    else this.waiters.push({ text, resolve });
+  }
+
+  async shot(name) {
+    const img = await this.ci.screenshot();
+    return { name, width: img.width, height: img.height, data: img.data };
+  }
+
+  async play(script) {
+    for (const s of script) {
+      if ("press" in s) this.ci.sendKeyEvent(keyCode(s.press), true);
+      else if ("release" in s) this.ci.sendKeyEvent(keyCode(s.release), false);
+      else if ("hold" in s) await this.hold(keyCode(s.hold), s.ms ?? 100);
+      else if ("wait" in s) await sleep(s.wait);
+      else if ("waitFor" in s) await this.waitStep(s);
+      else this.shots.push(await this.shot(s.shot));
+    }
+  }
+
+  async hold(code, ms) {
+    this.ci.sendKeyEvent(code, true);
+    await sleep(ms);
+    this.ci.sendKeyEvent(code, false);
+  }
+
+  waitStep({ waitFor, timeout }) {
+    const seen = new Promise((resolve) => this.waitFor(waitFor, resolve));
+    if (!timeout) return seen;
+    return withTimeout(seen, timeout, () => `"${waitFor}" did not appear`);
+  }
+
+  partial() { return cleanText(this.raw); }
+}
+
+async function readBack(ci, name) {
+  for (const n of [name, name.toUpperCase()]) {
+    try { return Buffer.from(await ci.fsReadFile(n)); } catch { /* try the DOS spelling */ }
+  }
+  throw new Error(`the program wrote no ${name}`);
+}
+
+function withTimeout(promise, ms, describe) {
+  let timer;
+  const expired = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(new Error(`timed out after ${ms} ms; seen so far:\n${describe()}`)), ms);
+  });
+  return Promise.race([promise, expired]).finally(() => clearTimeout(timer));
+}
+
+module.exports = { runDosboxX, withTimeout };

@@ -1,0 +1,23 @@
+// files.js -- what goes onto the emulated C: drive.
+"use strict";
+const fs = require("fs");
+const path = require("path");
+
+// [{path, contents}] for the EXE at C:\NAME.EXE and every file under dataDir
+// at C:\DATA\...; names keep their case (DOSBox matches them regardless).
+function driveFiles(exe, dataDir) {
+  const files = [{ path: path.basename(exe).toUpperCase(), contents: fs.readFileSync(exe) }];
+  if (dataDir) walk(dataDir, "DATA", files);
+  return files;
+}
+
+function walk(dir, prefix, files) {
+  for (const e of fs.readdirSync(dir, { withFileTypes: true })) {
+    const full = path.join(dir, e.name);
+    const rel = `${prefix}/${e.name}`;
+    if (e.isDirectory()) walk(full, rel, files);
+    else files.push({ path: rel, contents: fs.readFileSync(full) });
+  }
+}
+
+module.exports = { driveFiles };

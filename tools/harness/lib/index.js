@@ -1,0 +1,23 @@
+// index.js -- the harness API: run(opts) in either emulator.
+//   opts: exe, data, args, emulator ("dosbox-x" | "dosbox074"), cputype,
+//         cycles, keys (script, see keys.js), timeoutMs, readFiles,
+//         finalShot, onOutput
+//   result: lines (the program's console lines), errorlevel, shellContinued,
+//           raw, files {name: Buffer}, shots [{name, width, height, data}],
+//           frameSizes (DOSBox-X), wallMs
+"use strict";
+const { runDosboxX } = require("./dosboxx");
+const { runDosbox074 } = require("./dosbox074");
+const image = require("./image");
+const keys = require("./keys");
+const batch = require("./batch");
+
+const EMULATORS = { "dosbox-x": runDosboxX, dosbox074: runDosbox074 };
+
+function run(opts) {
+  const emulator = opts.emulator ?? "dosbox-x";
+  if (!(emulator in EMULATORS)) throw new Error(`unknown emulator: ${emulator}`);
+  return EMULATORS[emulator](opts);
+}
+
+module.exports = { run, ...image, ...keys, cleanText: batch.cleanText };
