@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
-add_executable(unit_tests unit/test_rtlib.cpp unit/test_text.cpp)
+add_executable(unit_tests unit/test_rtlib.cpp unit/test_text.cpp unit/test_scene.cpp)
 target_link_libraries(unit_tests rc_core GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(unit_tests)
 
@@ -9,3 +10,9 @@ add_executable(pcx_tests unit/test_pcx.cpp)
 target_link_libraries(pcx_tests rc_core GTest::gtest_main)
 target_compile_definitions(pcx_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(pcx_tests)
+
+# The engine core: tables, casts against an exact reference, drawing, movement.
+add_executable(engine_tests unit/test_tables.cpp unit/test_cast.cpp)
+target_link_libraries(engine_tests rc_core GTest::gtest_main)
+target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(engine_tests)
