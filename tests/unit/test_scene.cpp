@@ -130,6 +130,21 @@ TEST(Scene, LoadsHardCases)
     EXPECT_GE(along_y, 60);
 }
 
+TEST(Scene, ShippedTexturesExistBesideTheScene)
+{
+    for (const char *name : {"FIG1.SCN", "DEMO.SCN", "HARD.SCN"}) {
+        Text err;
+        std::string path = data(name);
+        ASSERT_TRUE(scene_load(path.c_str(), &scene, &err)) << err.c_str();
+        for (int s = 1; s <= STYLES; ++s) {
+            if (!scene.texture[s][0]) continue;
+            char file[256];
+            scene_path(path.c_str(), scene.texture[s], file, sizeof file);
+            EXPECT_TRUE(std::ifstream(file).good()) << name << ": " << file;
+        }
+    }
+}
+
 TEST(Scene, DefaultsAndKeywordsAnyCase)
 {
     Loaded l = load_text("# comment\n\nSCENE  My Room  \nStart 100 200 90\n"
