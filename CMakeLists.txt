@@ -14,6 +14,14 @@ set(CORE_SOURCES
     src/rtlib.cpp
     src/scene.cpp
     src/pcx.cpp
+    src/map.cpp
+    src/tables.cpp
+    src/cast.cpp
+    src/draw.cpp
+    src/present.cpp
+    src/move.cpp
+    src/options.cpp
+    src/engine.cpp
     src/game.cpp)
 
 # ---- host ------------------------------------------------------------------
@@ -22,6 +30,7 @@ target_include_directories(rc_core PUBLIC src)
 target_compile_options(rc_core PRIVATE -Wall -Wextra)
 add_executable(raycastr-host src/host/main.cpp)
 target_link_libraries(raycastr-host rc_core)
+add_subdirectory(tools/mkdata)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)

@@ -10,3 +10,14 @@ add_executable(pcx_tests unit/test_pcx.cpp)
 target_link_libraries(pcx_tests rc_core GTest::gtest_main)
 target_compile_definitions(pcx_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(pcx_tests)
+
+# The engine core: tables, casts against an exact reference, drawing, movement.
+add_executable(engine_tests unit/test_tables.cpp unit/test_cast.cpp)
+target_link_libraries(engine_tests rc_core GTest::gtest_main)
+target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(engine_tests)
+
+# The committed data/*.PCX must be exactly what tools/mkdata generates.
+add_test(NAME mkdata_reproduces_data
+    COMMAND ${CMAKE_COMMAND} -DMKDATA=$<TARGET_FILE:mkdata> -DOUT=${CMAKE_BINARY_DIR}/mkdata_check
+            -DDATA=${CMAKE_SOURCE_DIR}/data -P ${CMAKE_SOURCE_DIR}/tools/mkdata/compare.cmake)

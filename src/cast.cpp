@@ -1,0 +1,101 @@
+// cast.cpp -- see cast.h.
+//
+// Where the seed's 16-bit arithmetic breaks, this code differs on purpose:
+//  * the first partial step (x boundary - x) * 64 tan / 64 and the ray
+//    length |dx| / |cos| are 32 x 32 -> 64-bit products (the seed's 32-bit
+//    longs overflow for tangents near 90 degrees and for long rays);
+//  * the stepping axis needs no bounds test: the boundary maps carry EDGE
+//    on the map border (map.h), and the cross axis is tested once, unsigned,
+//    for both ends (the seed let x = 4096 index the next row);
+//  * a POV exactly on a boundary looking back at it sees that boundary at
+//    distance 0 (clamped to MIN_DISTANCE) instead of skipping it.
+#include "cast.h"
+
+namespace {
+constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;   // cross coordinate must stay below
+
+bool faces_east(i32 a) { return a < ANGLE_90 || a > ANGLE_270; }
+bool faces_south(i32 a) { return a > 0 && a < ANGLE_180; }
+i32 abs32(i32 v) { return v < 0 ? -v : v; }
+
+// Walks one boundary map from boundary k (dk = +-1 per step); cross is the
+// 16.16 coordinate on the other axis, advancing by step.  The map offset is
+// line * LINE_STRIDE + k * BOUNDARY_STRIDE, line = cross / 64 units.
+template <int LINE_STRIDE, int BOUNDARY_STRIDE>
+u8 walk(const u8 *map, i32 &k, fix16_16 &cross, fix16_16 step, i32 dk)
+{
+    for (;;) {
+        if ((u32)cross >= CROSS_LIMIT) return 0;               // left the map
+        u8 f = map[(cross >> 22) * LINE_STRIDE + k * BOUNDARY_STRIDE];
+        if (f) return f == EDGE ? 0 : f;
+        k += dk;
+        cross += step;
+    }
+}
+}  // namespace
+
+AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
+{
+    if (angle == ANGLE_90 || angle == ANGLE_270) return AxisHit{0, 0, 0};
+    bool east = faces_east(angle);
+    i32 along = (x & ~(CELL - 1)) + (east ? CELL : 0);          // first x boundary
+    fix16_16 step = t->xstep_y[angle];
+    fix16_16 cross = (y << 16) + (fix16_16)(((i64)abs32(along - x) * step) >> 6);
+    i32 k = along >> 6;
+    u8 f = walk<MAP_CELLS, 1>(w->xwall, k, cross, step, east ? 1 : -1);
+    return AxisHit{f, k << 6, cross};
+}
+
+AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
+{
+    if (angle == 0 || angle == ANGLE_180) return AxisHit{0, 0, 0};
+    bool south = faces_south(angle);
+    i32 along = (y & ~(CELL - 1)) + (south ? CELL : 0);         // first y boundary
+    fix16_16 step = t->ystep_x[angle];
+    fix16_16 cross = (x << 16) + (fix16_16)(((i64)abs32(along - y) * step) >> 6);
+    i32 k = along >> 6;
+    u8 f = walk<1, MAP_CELLS>(w->ywall, k, cross, step, south ? 1 : -1);
+    return AxisHit{f, k << 6, cross};
+}
+
+RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
+{
+    RayHit best{0, false, 0, 0x7FFFFFFF};
+    AxisHit hx = ray_xz(w, t, x, y, angle);
+    if (hx.face) {
+        u8 col = (u8)((hx.cross >> 16) & (TEX - 1));
+        best = RayHit{hx.face, true, faces_east(angle) ? col : (u8)(TEX - 1 - col),
+                      (fix16_16)((i64)abs32(hx.along - x) * t->sec_abs[angle])};
+    }
+    AxisHit hy = ray_yz(w, t, x, y, angle);
+    if (hy.face) {
+        fix16_16 len = (fix16_16)((i64)abs32(hy.along - y) * t->csc_abs[angle]);
+        if (len < best.length) {
+            u8 col = (u8)((hy.cross >> 16) & (TEX - 1));
+            best = RayHit{hy.face, false, faces_south(angle) ? (u8)(TEX - 1 - col) : col, len};
+        }
+    }
+    return best;
+}
+
+i32 corrected_distance(const TrigTables AUX *t, fix16_16 length, int column)
+{
+    i64 perp = (i64)length * t->view_cos[column];               // 16.16 x 2.30
+    i32 d = (i32)((perp + ((i64)1 << 45)) >> 46);               // rounded units
+    if (d < MIN_DISTANCE) return MIN_DISTANCE;
+    return d >= MAX_DISTANCE ? MAX_DISTANCE - 1 : d;
+}
+
+void gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
+{
+    i32 a = angle - HALF_FOV;                                   // column 0: 30 degrees left
+    if (a < 0) a += ANGLES;
+    v->farthest = 0;
+    for (int i = 0; i < VIEW_W; ++i) {
+        RayHit h = cast_ray(w, t, x, y, a);
+        i32 d = h.style ? corrected_distance(t, h.length, i) : MAX_DISTANCE - 1;
+        v->col[i] = Column{h.style, h.texcol, (u16)d, (i16)a};
+        if (d > v->farthest) v->farthest = d;
+        if (++a == ANGLES) a = 0;
+    }
+}

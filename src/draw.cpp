@@ -1,0 +1,51 @@
+// draw.cpp -- see draw.h.
+#include "draw.h"
+
+void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step)
+{
+    for (; rows > 0; --rows) {
+        *dst = texcol[offset >> 16];
+        dst += VIEW_W;
+        offset += step;
+    }
+}
+
+void fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor)
+{
+    for (i32 i = 0; i < top * VIEW_W; ++i) screen[i] = ceiling;
+    for (i32 i = bottom * VIEW_W; i < VIEW_H * VIEW_W; ++i) screen[i] = floor;
+}
+
+// A slice of height h is centred on the view; one taller than the view is
+// clipped by starting its texture at the first visible row's texel
+// (skip * step: computed, not accumulated, so nothing drifts).
+static void draw_column(const Column &c, int i, const HeightTables *h, const u8 AUX *textures,
+                        u8 FRAME *screen)
+{
+    i32 rows = h->height[c.distance];
+    fix16_16 step = h->scale[c.distance];
+    i32 top = (VIEW_H - rows) >> 1;                       // < 0: clipped
+    fix16_16 offset = 0;
+    if (top < 0) {
+        offset = -top * step;
+        rows = VIEW_H;
+        top = 0;
+    }
+    if (!c.style) {                                       // nothing hit: void
+        for (i32 r = top; r < top + rows; ++r) screen[r * VIEW_W + i] = 0;
+        return;
+    }
+    const u8 AUX *tex = textures + (u32)(c.style - 1) * TEXTURE_BYTES + c.texcol * TEX;
+    draw_slice(screen + top * VIEW_W + i, tex, rows, offset, step);
+}
+
+void draw_frame(const View *v, const HeightTables *h, const u8 AUX *textures,
+                u8 FRAME *screen, u8 ceiling, u8 floor)
+{
+    i32 hmin = h->height[v->farthest];                    // the seed's test:
+    if (hmin < VIEW_H) {                                  // walls cover the view?
+        i32 top = (VIEW_H - hmin) >> 1;
+        fill_floor_ceiling(screen, top, top + hmin, ceiling, floor);
+    }
+    for (int i = 0; i < VIEW_W; ++i) draw_column(v->col[i], i, h, textures, screen);
+}

@@ -1,0 +1,19 @@
+// draw.h -- DrawFrame: floor, ceiling and texture-mapped wall slices into
+// the 240x120 ScreenBuffer (FRAME segment).
+#pragma once
+#include "cast.h"
+
+// Textures: style s (1..16) at (s-1) * 4096 in the AUX segment, stored
+// column-major (texel (col, row) at col * 64 + row) so a slice reads one
+// contiguous 64-byte column.
+constexpr u32 TEXTURE_BYTES = TEX * TEX;
+
+// One wall slice: `rows` screen rows from dst (stride VIEW_W), texel
+// offset 16.16 starting at `offset` and advancing by `step` per row.
+void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step);
+
+// Ceiling rows [0, top) and floor rows [bottom, VIEW_H), whole width.
+void fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
+
+void draw_frame(const View *v, const HeightTables *h, const u8 AUX *textures,
+                u8 FRAME *screen, u8 ceiling, u8 floor);

@@ -1,0 +1,169 @@
+// engine.cpp -- see engine.h.
+#include "engine.h"
+#include "draw.h"
+#include "pcx.h"
+#include "platform.h"
+#include "present.h"
+#include "reader.h"
+
+namespace {
+
+bool fail(Text *err, const char *file, const char *why)
+{
+    err->str("RAYCASTR: ").str(file).str(": ").str(why);
+    return false;
+}
+
+// Reads a w x h PCX through a near row buffer; put(y, row) stores each row.
+// The first image loaded supplies the palette (all share one).
+template <class Put>
+bool load_pcx(Engine *e, const char *scene_file, const char *name, u16 w, u16 h, bool *have_palette,
+              Text *err, Put put)
+{
+    char path[80];
+    scene_path(scene_file, name, path, sizeof path);
+    PcxReader pcx;
+    u16 fw, fh;
+    const char *why = pcx.open(path, &fw, &fh);
+    if (!why && (fw != w || fh != h)) why = w == TEX ? "not 64x64" : "not 50x45";
+    u8 row[TEX];
+    for (u16 y = 0; !why && y < h; ++y) {
+        why = pcx.read_row(row);
+        if (!why) put(y, row);
+    }
+    u8 pal[768];
+    if (!why) why = pcx.read_palette(pal);
+    if (why) return fail(err, path, why);
+    if (!*have_palette)
+        for (int i = 0; i < 768; ++i) e->palette[i] = pal[i];
+    *have_palette = true;
+    return true;
+}
+
+bool load_textures(Engine *e, const char *scene_file, bool *have_palette, Text *err)
+{
+    plat::bind_aux(e->textures);
+    for (int s = 1; s <= STYLES; ++s) {
+        if (!e->scene.texture[s][0]) continue;
+        u8 AUX *dst = aux_ptr<u8>(e->textures) + (u32)(s - 1) * TEXTURE_BYTES;
+        auto put = [dst](u16 y, const u8 *row) {      // stored column-major
+            for (int x = 0; x < TEX; ++x) dst[x * TEX + y] = row[x];
+        };
+        if (!load_pcx(e, scene_file, e->scene.texture[s], TEX, TEX, have_palette, err, put)) return false;
+    }
+    return true;
+}
+
+bool load_faces(Engine *e, const char *scene_file, bool *have_palette, Text *err)
+{
+    plat::bind_frame(e->frame);
+    for (int f = 0; f < FACE_FRAMES; ++f) {
+        char name[] = "FACE1.PCX";
+        name[4] = (char)('1' + f);
+        u8 FRAME *dst = frame_ptr<u8>(e->frame) + FACE_OFFSET + f * FACE_BYTES;
+        auto put = [dst](u16 y, const u8 *row) {
+            for (int x = 0; x < FACE_W; ++x) dst[y * FACE_W + x] = row[x];
+        };
+        if (!load_pcx(e, scene_file, name, FACE_W, FACE_H, have_palette, err, put)) return false;
+    }
+    return true;
+}
+
+bool alloc_segments(Engine *e, Text *err)
+{
+    if (plat::far_alloc(sizeof(TrigTables), &e->trig) && plat::far_alloc(STYLES * TEXTURE_BYTES, &e->textures) &&
+        plat::far_alloc(FRAME_SEGMENT_BYTES, &e->frame))
+        return true;
+    return fail(err, "memory", "not enough free memory for the tables, textures and frame");
+}
+}  // namespace
+
+bool engine_load(Engine *e, const char *scene_file, Text *err)
+{
+    if (!scene_load(scene_file, &e->scene, err) || !alloc_segments(e, err)) return false;
+    bool have_palette = false;
+    if (!load_textures(e, scene_file, &have_palette, err)) return false;
+    if ((e->scene.effects & FX_FACE) && !load_faces(e, scene_file, &have_palette, err)) return false;
+    if (!have_palette) return fail(err, scene_file, "no texture gives a palette");
+    build_walls(e->scene.cells, &e->walls);
+    build_heights(&e->heights, HEIGHT_SCALE_DEFAULT);
+    plat::bind_aux(e->trig);
+    build_trig(aux_ptr<TrigTables>(e->trig));
+    e->pov = Pov{e->scene.start_x << 16, e->scene.start_y << 16, e->scene.start_angle};
+    return true;
+}
+
+void engine_free(Engine *e)
+{
+    plat::far_free(&e->frame);
+    plat::far_free(&e->textures);
+    plat::far_free(&e->trig);
+}
+
+void render_frame(Engine *e)
+{
+    plat::bind_aux(e->trig);
+    gen_view(&e->walls, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16, e->pov.y >> 16, e->pov.angle, &e->view);
+    plat::bind_aux(e->textures);
+    plat::bind_frame(e->frame);
+    draw_frame(&e->view, &e->heights, aux_ptr<u8>(e->textures), frame_ptr<u8>(e->frame),
+               e->scene.ceiling_color, e->scene.floor_color);
+}
+
+void present_frame(Engine *e)
+{
+    Far video = plat::video_mem();
+    plat::bind_aux(video);
+    plat::bind_frame(e->frame);
+    const u8 FRAME *frame = frame_ptr<u8>(e->frame);
+    present_view(frame, aux_ptr<u8>(video));
+    if (e->scene.effects & FX_FACE) present_face(frame + FACE_OFFSET + e->face * FACE_BYTES, aux_ptr<u8>(video));
+}
+
+void present_screen(Engine *e)
+{
+    Far video = plat::video_mem();
+    plat::bind_aux(video);
+    present_layout(aux_ptr<u8>(video));
+    present_frame(e);
+}
+
+const char *save_screen_pcx(Engine *e, const char *name)
+{
+    PcxWriter pcx;
+    const char *why = pcx.create(name, SCREEN_W, SCREEN_H);
+    if (why) return why;
+    Far video = plat::video_mem();
+    plat::bind_aux(video);
+    const u8 AUX *v = aux_ptr<u8>(video);
+    u8 row[SCREEN_W];
+    for (int y = 0; y < SCREEN_H; ++y) {
+        for (int x = 0; x < SCREEN_W; ++x) row[x] = v[y * SCREEN_W + x];
+        pcx.row(row);
+    }
+    return pcx.finish(e->palette);
+}
+
+static void degrees(Text &t, i32 angle) { t.fixed((i64)angle * 100 / DEG, 2); }
+
+bool write_view_text(const Engine *e, const char *name)
+{
+    Writer w;
+    if (w.create(name) < 0) return false;
+    Text t;
+    auto put = [&w](const Text &line) {
+        for (usize i = 0; i < line.size(); ++i) w.put((u8)line.c_str()[i]);
+    };
+    t.str("# pov ").num(e->pov.x >> 16).chr(' ').num(e->pov.y >> 16).chr(' ');
+    degrees(t, e->pov.angle);
+    put(t.nl());
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Column &c = e->view.col[i];
+        t.clear();
+        t.num(i).chr(' ');
+        degrees(t, c.angle);
+        t.chr(' ').num(c.style).chr(' ').num(c.texcol).chr(' ').num(c.distance);
+        put(t.nl());
+    }
+    return w.close();
+}

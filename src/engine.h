@@ -1,0 +1,31 @@
+// engine.h -- one loaded scene with everything needed to render it, and the
+// frame pipeline: cast (GenView) -> draw (DrawFrame) -> present.
+#pragma once
+#include "cast.h"
+#include "move.h"
+#include "scene.h"
+#include "text.h"
+
+struct Engine {
+    Scene scene;
+    WallMaps walls;
+    HeightTables heights;
+    View view;
+    Pov pov;
+    u8 palette[768];            // 8-bit RGB as in the PCX files
+    Far trig, textures, frame;  // far segments (see seg.h)
+    int face = 0;               // face frame shown, 0..4
+};
+
+// Loads the scene and its textures and faces, builds the tables.  On error
+// returns false with a one-line message naming the file in *err.
+bool engine_load(Engine *e, const char *scene_path, Text *err);
+void engine_free(Engine *e);
+
+void render_frame(Engine *e);              // cast + draw into ScreenBuffer
+void present_frame(Engine *e);             // ScreenBuffer + face onto the screen
+void present_screen(Engine *e);            // layout, then present_frame
+
+// Output of the batch switches.
+const char *save_screen_pcx(Engine *e, const char *name);   // the 320x200 screen
+bool write_view_text(const Engine *e, const char *name);    // /VIEW format

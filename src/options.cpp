@@ -1,0 +1,68 @@
+// options.cpp -- see options.h.
+#include "options.h"
+#include "config.h"
+
+const char HELP_TEXT[] =
+    "RAYCASTR [scene] [switches]   a ray-casting engine after Raycastr (DDJ 7/1995)\n"
+    "  scene           scene file (default data/DEMO.SCN)\n"
+    "  /POV:x,y,deg    start at (x, y) world units facing deg degrees\n"
+    "  /SHOT:file.pcx  render one frame, save the screen as PCX, exit\n"
+    "  /VIEW:file.txt  write that frame's per-column cast results, exit\n"
+    "  /FRAMES:n       stop after n frames (as if ESC was pressed)\n"
+    "  /?              this list\n"
+    "Keys: arrows move and turn, + and - change the wall height, ESC quits.\n";
+
+static bool pov(const char *s, Options *o)
+{
+    i32 deg100;
+    if (!parse_int(s, &o->pov_x) || *s++ != ',' || !parse_int(s, &o->pov_y) || *s++ != ',' ||
+        !parse_decimal(s, 2, &deg100) || *s)
+        return false;
+    if (o->pov_x < 0 || o->pov_x >= WORLD || o->pov_y < 0 || o->pov_y >= WORLD) return false;
+    i32 a = (deg100 * DEG + (deg100 < 0 ? -50 : 50)) / 100 % ANGLES;   // nearest 1/4 degree
+    o->pov_angle = a < 0 ? a + ANGLES : a;
+    o->has_pov = true;
+    return true;
+}
+
+static bool file_arg(const char *s, const char **out)
+{
+    if (!*s || str_len(s) > 64) return false;
+    *out = s;
+    return true;
+}
+
+static bool option(const char *a, Options *o)
+{
+    if (equal_nocase(a, "/?")) return o->help = true;
+    if (starts_nocase(a, "/POV:")) return pov(a + 5, o);
+    if (starts_nocase(a, "/SHOT:")) return file_arg(a + 6, &o->shot);
+    if (starts_nocase(a, "/VIEW:")) return file_arg(a + 6, &o->view);
+    if (starts_nocase(a, "/FRAMES:")) {
+        const char *s = a + 8;
+        return parse_int(s, &o->frames) && !*s && o->frames >= 0;
+    }
+    return false;
+}
+
+static bool known(const char *a)
+{
+    static const char *const names[] = {"/?", "/POV:", "/SHOT:", "/VIEW:", "/FRAMES:"};
+    for (const char *n : names)
+        if (starts_nocase(a, n)) return true;
+    return false;
+}
+
+bool parse_options(int argc, const char **argv, Options *o, Text *err)
+{
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        bool ok = a[0] == '/' ? option(a, o) : (!o->scene && file_arg(a, &o->scene));
+        if (!ok) {
+            const char *what = a[0] != '/' ? "unexpected argument" : known(a) ? "bad value in" : "unknown switch";
+            err->str("RAYCASTR: ").str(what).str(" '").str(a).str("' (RAYCASTR /? lists the switches)");
+            return false;
+        }
+    }
+    return true;
+}

@@ -1,0 +1,19 @@
+// options.h -- RAYCASTR's command line (DOS style, case-insensitive).
+#pragma once
+#include "text.h"
+
+struct Options {
+    const char *scene = nullptr;      // default: the demo maze
+    bool has_pov = false;
+    i32 pov_x = 0, pov_y = 0;         // world units
+    i32 pov_angle = 0;                // engine units
+    const char *shot = nullptr;       // /SHOT:file.pcx
+    const char *view = nullptr;       // /VIEW:file.txt
+    i32 frames = -1;                  // /FRAMES:n (-1: until ESC)
+    bool help = false;                // /?
+};
+
+// Parses argv[1..]; on a bad switch returns false with the message in *err.
+bool parse_options(int argc, const char **argv, Options *o, Text *err);
+
+extern const char HELP_TEXT[];

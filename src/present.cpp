@@ -1,0 +1,41 @@
+// present.cpp -- see present.h.
+#include "present.h"
+#include "palette.h"
+
+void blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows)
+{
+    for (i32 r = 0; r < rows; ++r, src += src_stride, dst += SCREEN_W)
+        for (i32 x = 0; x < width; ++x) dst[x] = src[x];
+}
+
+void present_view(const u8 FRAME *screen, u8 AUX *video)
+{
+    blit(screen, VIEW_W, video + VIEW_Y * SCREEN_W + VIEW_X, VIEW_W, VIEW_H);
+}
+
+void present_face(const u8 FRAME *face, u8 AUX *video)
+{
+    blit(face, FACE_W, video + FACE_Y * SCREEN_W + FACE_X, FACE_W, FACE_H);
+}
+
+static void rect(u8 AUX *video, i32 x, i32 y, i32 w, i32 h, u8 color)
+{
+    for (i32 r = y; r < y + h; ++r)
+        for (i32 c = x; c < x + w; ++c) video[r * SCREEN_W + c] = color;
+}
+
+// A sunken frame `b` pixels wide around the w x h area at (x, y).
+static void bevel(u8 AUX *video, i32 x, i32 y, i32 w, i32 h, i32 b)
+{
+    rect(video, x - b, y - b, w + 2 * b, h + 2 * b, pal::BEVEL_DARK);
+    rect(video, x, y + h, w + b, b, pal::BEVEL_LIGHT);        // lit bottom edge
+    rect(video, x + w, y, b, h + b, pal::BEVEL_LIGHT);        // lit right edge
+    rect(video, x, y, w, h, 0);
+}
+
+void present_layout(u8 AUX *video)
+{
+    rect(video, 0, 0, SCREEN_W, SCREEN_H, pal::BACKGROUND);
+    bevel(video, VIEW_X, VIEW_Y, VIEW_W, VIEW_H, 3);
+    bevel(video, FACE_X, FACE_Y, FACE_W, FACE_H, 2);
+}

@@ -1,0 +1,127 @@
+// The fixed-point casts against the exact float64 grid intersection, over
+// the shipped scenes, a grid of positions (cell centres, boundaries, grid
+// corners) and all 1440 angles.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+#include "cast.h"
+#include "cast_reference.h"
+#include "scene.h"
+
+namespace {
+
+struct World {
+    std::unique_ptr<Scene> scene = std::make_unique<Scene>();
+    std::unique_ptr<WallMaps> walls = std::make_unique<WallMaps>();
+    std::unique_ptr<TrigTables> trig = std::make_unique<TrigTables>();
+    explicit World(const char *file)
+    {
+        Text err;
+        std::string path = std::string(RC_SOURCE_DIR) + "/data/" + file;
+        EXPECT_TRUE(scene_load(path.c_str(), scene.get(), &err)) << err.c_str();
+        build_walls(scene->cells, walls.get());
+        build_trig(trig.get());
+    }
+    bool open(int x, int y) const { return !cell_at(scene->cells, x, y); }
+};
+
+// Positions: cell centres, points on x and y boundaries and grid corners of
+// open cells, plus a few off-grid points, every `stride` cells.
+std::vector<std::pair<int, int>> positions(const World &w, int stride)
+{
+    std::vector<std::pair<int, int>> p;
+    for (int r = 0; r < 64; r += stride)
+        for (int c = 0; c < 64; c += stride) {
+            int x = c * 64, y = r * 64;
+            for (auto d : {std::pair{32, 32}, {0, 17}, {45, 0}, {0, 0}, {7, 61}})
+                if (w.open(x + d.first, y + d.second) && w.open(x + d.first - 1, y + d.second - 1))
+                    p.push_back({x + d.first, y + d.second});
+        }
+    return p;
+}
+
+int circular(int a, int b) { return std::min((a - b + 64) % 64, (b - a + 64) % 64); }
+
+struct Tally { long rays = 0, corner_style = 0; };
+
+void check_ray(const World &w, int x, int y, int a, Tally *t)
+{
+    RayHit h = cast_ray(w.walls.get(), w.trig.get(), x, y, a);
+    ExactHit e = exact_cast(w.scene->cells, x, y, a);
+    ++t->rays;
+    if (h.style != e.style || h.x_wall != e.x_wall) {
+        // Only a ray through (a hair from) a grid corner may pick the other
+        // wall: the two axis hits are then equally long within the 16.16
+        // length precision.
+        ExactHit ex = exact_axis(w.scene->cells, x, y, a, true), ey = exact_axis(w.scene->cells, x, y, a, false);
+        bool tie = ex.style && ey.style && std::fabs(ex.length - ey.length) < 2e-5 * e.length + 0.02;
+        ASSERT_TRUE(tie) << "pov " << x << "," << y << " angle " << a << ": style " << (int)h.style
+                         << " vs exact " << e.style;
+        ++t->corner_style;
+        return;
+    }
+    if (!e.style) return;
+    ASSERT_NEAR(h.length / 65536.0, e.length, 1e-4 * e.length + 0.02) << x << "," << y << " a=" << a;
+    bool rev = e.x_wall ? !(a < ANGLE_90 || a > ANGLE_270) : (a > 0 && a < ANGLE_180);
+    int col = (int)std::floor(e.cross) & 63;
+    if (rev) col = 63 - col;
+    ASSERT_LE(circular(h.texcol, col), std::fabs(e.cross - std::round(e.cross)) < 1e-3 ? 1 : 0)
+        << x << "," << y << " a=" << a;
+}
+
+void sweep(const char *scene, int stride)
+{
+    World w(scene);
+    Tally t;
+    for (auto [x, y] : positions(w, stride))
+        for (int a = 0; a < ANGLES; ++a) {
+            check_ray(w, x, y, a, &t);
+            if (::testing::Test::HasFatalFailure()) return;
+        }
+    EXPECT_GT(t.rays, 100000);
+    EXPECT_LT(t.corner_style, t.rays / 1000);     // ties are rare
+}
+}  // namespace
+
+TEST(Cast, DemoMazeMatchesExactIntersection) { sweep("DEMO.SCN", 3); }
+TEST(Cast, HardCasesMatchExactIntersection) { sweep("HARD.SCN", 2); }
+TEST(Cast, Figure1RoomMatchesExactIntersection) { sweep("FIG1.SCN", 1); }
+
+TEST(Cast, SeedSkipsAxisRaysThatCannotHit)
+{
+    World w("FIG1.SCN");
+    for (int a : {ANGLE_90, ANGLE_270}) EXPECT_EQ(ray_xz(w.walls.get(), w.trig.get(), 96, 96, a).face, 0);
+    for (int a : {0, ANGLE_180}) EXPECT_EQ(ray_yz(w.walls.get(), w.trig.get(), 96, 96, a).face, 0);
+}
+
+TEST(Cast, PerpendicularDistanceHasNoFishEye)
+{
+    // Facing a flat wall square on, every column sees the same plane distance.
+    World w("FIG1.SCN");
+    View v;
+    gen_view(w.walls.get(), w.trig.get(), 96, 96, 0, &v);
+    ExactHit centre = exact_cast(w.scene->cells, 96, 96, 0);
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Column &c = v.col[i];
+        ExactHit e = exact_cast(w.scene->cells, 96, 96, c.angle);
+        if (!e.x_wall || e.style != centre.style) continue;
+        EXPECT_NEAR(c.distance, centre.length, 0.6) << i;
+    }
+}
+
+TEST(Cast, RaysLeavingAnOpenMapEdgeHitNothing)
+{
+    World w("HARD.SCN");
+    int found = 0;
+    for (auto [x, y] : positions(w, 1))
+        for (int a = 0; a < ANGLES; a += 4) {
+            ExactHit e = exact_cast(w.scene->cells, x, y, a);
+            if (e.style) continue;
+            ++found;
+            RayHit h = cast_ray(w.walls.get(), w.trig.get(), x, y, a);
+            ASSERT_EQ(h.style, 0) << x << "," << y << " a=" << a;
+        }
+    EXPECT_GT(found, 0) << "HARD.SCN should have an unwalled stretch of map edge";
+}

@@ -1,0 +1,66 @@
+// Table values against <cmath>: every entry within one unit in the last
+// place of its fixed-point format.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <memory>
+#include "tables.h"
+
+namespace {
+double rad(int a) { return a * M_PI / 720.0; }
+
+struct Trig : ::testing::Test {
+    std::unique_ptr<TrigTables> t = std::make_unique<TrigTables>();
+    void SetUp() override { build_trig(t.get()); }
+};
+}  // namespace
+
+TEST_F(Trig, SineCosineAre2_30WithinOneUlp)
+{
+    for (int a = 0; a < ANGLES; ++a) {
+        ASSERT_NEAR(t->sine[a], std::sin(rad(a)) * (1 << 30), 1.0) << a;
+        ASSERT_NEAR(t->cosine[a], std::cos(rad(a)) * (1 << 30), 1.0) << a;
+    }
+    EXPECT_EQ(t->sine[0], 0);
+    EXPECT_EQ(t->sine[ANGLE_90], 1 << 30);
+    EXPECT_EQ(t->cosine[ANGLE_180], -(1 << 30));
+}
+
+TEST_F(Trig, StepAndReciprocalTablesAre16_16WithinOneUlp)
+{
+    for (int a = 0; a < ANGLES; ++a) {
+        double s = std::sin(rad(a)), c = std::cos(rad(a));
+        if (a % ANGLE_180 != ANGLE_90) {
+            ASSERT_NEAR(t->xstep_y[a], 64 * s / std::fabs(c) * 65536, 1.0) << a;
+            ASSERT_NEAR(t->sec_abs[a], 1 / std::fabs(c) * 65536, 1.0) << a;
+        } else {
+            EXPECT_EQ(t->xstep_y[a], 0);
+            EXPECT_EQ(t->sec_abs[a], 0);
+        }
+        if (a % ANGLE_180 != 0) {
+            ASSERT_NEAR(t->ystep_x[a], 64 * c / std::fabs(s) * 65536, 1.0) << a;
+            ASSERT_NEAR(t->csc_abs[a], 1 / std::fabs(s) * 65536, 1.0) << a;
+        }
+    }
+}
+
+TEST_F(Trig, ViewCosineCoversTheFieldOfView)
+{
+    for (int i = 0; i < VIEW_W; ++i)
+        ASSERT_NEAR(t->view_cos[i], std::cos(rad(i - VIEW_W / 2)) * (1 << 30), 1.0) << i;
+    EXPECT_EQ(t->view_cos[VIEW_W / 2], 1 << 30);
+}
+
+TEST(Heights, HeightIsScaleOverDistanceAndScaleNeverOverrunsATexture)
+{
+    HeightTables h;
+    for (int hs : {HEIGHT_SCALE_MIN, HEIGHT_SCALE_DEFAULT, HEIGHT_SCALE_MAX}) {
+        build_heights(&h, hs);
+        for (int d = MIN_DISTANCE; d <= MAX_DISTANCE; ++d) {
+            int rows = std::min(hs / d, MAX_HEIGHT);
+            ASSERT_EQ(h.height[d], rows) << d;
+            if (!rows) continue;
+            ASSERT_LT((int64_t)h.scale[d] * (rows - 1), 64 << 16) << d;   // last texel < 64
+            ASSERT_NEAR(h.scale[d], 64.0 * 65536 / rows, 1.0) << d;
+        }
+    }
+}
