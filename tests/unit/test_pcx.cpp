@@ -201,3 +201,56 @@ TEST(Pcx, BadDataIsNamed)
     trailing.insert(trailing.end(), {1, 2, 3});
     EXPECT_EQ(load_broken(f, trailing), "");
 }
+
+// ---- the committed data/ ---------------------------------------------------
+
+namespace {
+const char *const DATA_FILES[] = {
+    "BRICK", "WOOD", "STONE", "METAL", "MARBLE", "TILE", "MOSS", "PANEL", "GRATE", "SLATE",
+    "COPPER", "CIRCUIT", "CHECKER", "PLANKS", "ROCK", "DOOR",
+    "FACE1", "FACE2", "FACE3", "FACE4", "FACE5"};
+
+std::string data_path(const char *stem) { return std::string(RC_SOURCE_DIR) + "/data/" + stem + ".PCX"; }
+bool is_face(const char *stem) { return std::string(stem).rfind("FACE", 0) == 0; }
+
+// Pixels that change when the image is mirrored left-right / flipped upside down.
+int mirror_changes(const Image &img, bool vertical)
+{
+    int n = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            int mx = vertical ? x : img.w - 1 - x, my = vertical ? img.h - 1 - y : y;
+            n += img.pixels[y * img.w + x] != img.pixels[my * img.w + mx];
+        }
+    return n;
+}
+}  // namespace
+
+TEST(PcxData, EveryFileDecodesWithItsSizeAndTheSharedPalette)
+{
+    Image first;
+    ASSERT_EQ(load(data_path("BRICK"), &first), "");
+    EXPECT_EQ(first.rgb[0] | first.rgb[1] | first.rgb[2], 0) << "index 0 is black";
+    EXPECT_EQ(first.rgb[8 * 3], first.rgb[8 * 3 + 2]) << "index 8 is grey";
+    EXPECT_NEAR(first.rgb[8 * 3], 128, 8) << "index 8 is mid grey";
+    for (const char *stem : DATA_FILES) {
+        Image img;
+        ASSERT_EQ(load(data_path(stem), &img), "") << stem;
+        EXPECT_EQ(img.w, is_face(stem) ? 50 : 64) << stem;
+        EXPECT_EQ(img.h, is_face(stem) ? 45 : 64) << stem;
+        EXPECT_EQ(img.rgb, first.rgb) << stem;
+        for (u8 c : img.rgb) EXPECT_EQ(c >> 2 << 2 | c >> 6, c) << stem << ": 8-bit value is not a 6-bit DAC value";
+    }
+}
+
+// A renderer that flips texture columns or rows must show it in the tests.
+TEST(PcxData, TexturesAreNotMirrorSymmetric)
+{
+    for (const char *stem : DATA_FILES) {
+        if (is_face(stem)) continue;
+        Image img;
+        ASSERT_EQ(load(data_path(stem), &img), "") << stem;
+        EXPECT_GT(mirror_changes(img, false), 64 * 64 / 8) << stem << " left-right";
+        EXPECT_GT(mirror_changes(img, true), 64 * 64 / 8) << stem << " upside down";
+    }
+}
