@@ -243,8 +243,9 @@ TEST(PcxData, EveryFileDecodesWithItsSizeAndTheSharedPalette)
     }
 }
 
-// A renderer that flips texture columns or rows must show it in the tests.
-TEST(PcxData, TexturesAreNotMirrorSymmetric)
+// A renderer that flips texture columns or rows must show it in the tests;
+// ramp colours only, so distance shading can darken every texel.
+TEST(PcxData, TexturesUseRampsAndAreNotMirrorSymmetric)
 {
     for (const char *stem : DATA_FILES) {
         if (is_face(stem)) continue;
@@ -252,5 +253,6 @@ TEST(PcxData, TexturesAreNotMirrorSymmetric)
         ASSERT_EQ(load(data_path(stem), &img), "") << stem;
         EXPECT_GT(mirror_changes(img, false), 64 * 64 / 8) << stem << " left-right";
         EXPECT_GT(mirror_changes(img, true), 64 * 64 / 8) << stem << " upside down";
+        for (u8 c : img.pixels) ASSERT_GE(c, 16) << stem << " uses a flat colour";
     }
 }

@@ -42,7 +42,7 @@ Canvas brick()
     return c;
 }
 
-// Wood grain: rings stretched along y, warped by noise; `across` picks the grain axis.
+// Wood grain: `rings` dark/light rings across 64 pixels, stretched along y, warped by noise.
 int grain(int x, int y, int rings, uint32_t seed)
 {
     int warp = fbm(x, y, 2, seed);
