@@ -39,4 +39,4 @@ function parseConsole(raw) {
   };
 }
 
-module.exports = { makeBatch, cleanText, parseConsole, MARK_END };
+module.exports = { makeBatch, cleanText, parseConsole, MARK_RUN, MARK_END };

@@ -2,7 +2,7 @@
 // inside this Node process, plays a key script, collects the console.
 "use strict";
 const path = require("path");
-const { makeBatch, cleanText, parseConsole, MARK_END } = require("./batch");
+const { makeBatch, cleanText, parseConsole, MARK_RUN, MARK_END } = require("./batch");
 const { driveFiles } = require("./files");
 const { keyCode, checkScript } = require("./keys");
 
@@ -39,7 +39,8 @@ async function runDosboxX(opts) {
   ]);
   const run = new Session(ci, opts.onOutput);
   try {
-    await withTimeout(run.play(keys).then(() => run.ended), timeoutMs, () => run.partial());
+    const played = run.started.then(() => run.play(keys));
+    await withTimeout(played.then(() => run.ended), timeoutMs, () => run.partial());
     const result = { emulator: "dosbox-x", ...parseConsole(run.raw), raw: run.raw,
       shots: run.shots, frameSizes: run.frameSizes, files: {} };
     if (finalShot) result.shots.push(await run.shot("final"));
@@ -59,6 +60,7 @@ class Session {
     this.shots = [];
     this.frameSizes = [];
     this.waiters = [];
+    this.started = new Promise((resolve) => this.waitFor(MARK_RUN, resolve));
     this.ended = new Promise((resolve) => this.waitFor(MARK_END, resolve));
     ci.events().onStdout((m) => {
       this.raw += m;

@@ -1,5 +1,6 @@
 // keys.js -- key scripts: a JSON array of steps played against a running
-// emulator.  Keys are GLFW codes or the names below.
+// emulator, starting when the batch is about to run the program.  Keys are
+// GLFW codes or the names below.
 //   {"press": K} {"release": K} {"hold": K, "ms": N} {"wait": N}
 //   {"waitFor": "text", "timeout": N} {"shot": "name"}
 "use strict";

@@ -1,0 +1,18 @@
+// boot.js -- DOSBox-X: RAYCASTR.EXE runs in mode 13h until ESC reaches its
+// int 9 handler, then prints the report, exits 0 and the shell carries on in
+// text mode.  Cycles stay at 3000 because the report's f/s is checked.
+"use strict";
+const { harness, paths, test, checkReport } = require("./common");
+
+test("boot", async (check) => {
+  const r = await harness.run({
+    ...paths(), cycles: "fixed 3000", timeoutMs: 30000, finalShot: true,
+    keys: [{ wait: 1500 }, { shot: "running" }, { hold: "ESC", ms: 150 }],
+  });
+  const [running, final] = r.shots;
+  check(running.width === 640 && running.height === 400, `mode 13h while running (${running.width}x${running.height})`);
+  checkReport(check, r.lines);
+  check(r.errorlevel === 0, `errorlevel ${r.errorlevel} = 0`);
+  check(r.shellContinued, "the shell ran the next command");
+  check(final.width === 720, `text mode afterwards (${final.width}x${final.height})`);
+});

@@ -1,0 +1,60 @@
+// common.js -- shared by the emulator tests: arguments, checks, wall time.
+"use strict";
+const path = require("path");
+
+const harness = require(path.join(__dirname, "../../tools/harness/lib"));
+
+// node TEST.js EXE DATA_DIR
+function paths() {
+  const [exe, data] = process.argv.slice(2);
+  if (!exe || !data) {
+    console.error(`usage: node ${path.basename(process.argv[1])} RAYCASTR.EXE DATA_DIR`);
+    process.exit(2);
+  }
+  return { exe, data };
+}
+
+// Runs body(check); check(ok, what) records a failure without stopping, so
+// one run reports everything that is wrong.  Exits non-zero on any failure.
+function test(name, body) {
+  const t0 = Date.now();
+  const failures = [];
+  const check = (ok, what) => {
+    console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
+    if (!ok) failures.push(what);
+  };
+  body(check)
+    .catch((e) => failures.push(`error: ${e.message}`) && console.log(`FAIL ${e.message}`))
+    .finally(() => {
+      console.log(`${name}: ${failures.length ? "FAILED" : "passed"} in ${((Date.now() - t0) / 1000).toFixed(1)} s wall`);
+      process.exit(failures.length ? 1 : 0);
+    });
+}
+
+// The ESC report's first six lines -> numbers, or null if they do not match.
+const REPORT = [
+  /^Raycasting Performance$/, /^-{22}$/, /^Memory: (\d+)k$/, /^Frames: (\d+)$/,
+  /^ Ticks: (\d+)$/, /^Frame rate: +(\d+\.\d\d) f\/s$/,
+];
+
+function parseReport(lines) {
+  const m = REPORT.map((re, i) => re.exec(lines[i] ?? ""));
+  if (m.some((x) => !x)) return null;
+  return { memory: +m[2][1], frames: +m[3][1], ticks: +m[4][1], fps: +m[5][1] };
+}
+
+// BIOS timer: 1193182 / 65536 ticks per second.
+const TICKS_PER_SECOND = 18.2065;
+
+function checkReport(check, lines, { frames } = {}) {
+  const r = parseReport(lines);
+  check(r !== null, `report has its six lines: ${JSON.stringify(lines.slice(0, 6))}`);
+  if (!r) return;
+  check(r.frames > 0 && (frames === undefined || r.frames === frames), `Frames ${r.frames}`);
+  check(r.ticks > 0, `Ticks ${r.ticks} > 0`);
+  const expected = (r.frames * TICKS_PER_SECOND) / r.ticks;
+  check(Math.abs(r.fps - expected) <= 0.01, `Frame rate ${r.fps} = Frames*18.2065/Ticks (${expected.toFixed(3)})`);
+  check(r.memory >= 300 && r.memory <= 640, `Memory ${r.memory}k within 300k..640k`);
+}
+
+module.exports = { harness, paths, test, checkReport };

@@ -1,0 +1,43 @@
+// mzheader.js -- RAYCASTR.EXE's MZ header against the file and the linker
+// map: a small-model EXE with no relocations, CS:IP = 0:0, the stack inside
+// what DOS allocates, and minalloc covering bss + stack.
+//   node mzheader.js RAYCASTR.EXE RAYCASTR.EXE.map
+"use strict";
+const fs = require("fs");
+const { test } = require("./common");
+
+const FIELDS = ["e_magic", "e_cblp", "e_cp", "e_crlc", "e_cparhdr", "e_minalloc",
+  "e_maxalloc", "e_ss", "e_sp", "e_csum", "e_ip", "e_cs", "e_lfarlc", "e_ovno"];
+
+function header(buf) {
+  return Object.fromEntries(FIELDS.map((f, i) => [f, buf.readUInt16LE(i * 2)]));
+}
+
+// `0x... __name = ...` assignments from a GNU ld map.
+function mapSymbols(text) {
+  const syms = {};
+  for (const m of text.matchAll(/^\s*0x([0-9a-f]+)\s+(__\w+) = /gm)) syms[m[2]] = parseInt(m[1], 16);
+  return syms;
+}
+
+test("mzheader", async (check) => {
+  const [exe, map] = process.argv.slice(2);
+  const buf = fs.readFileSync(exe);
+  const h = header(buf);
+  const sym = mapSymbols(fs.readFileSync(map, "utf8"));
+  const need = ["__stack_top", "__data_size", "__text_size"];
+  check(need.every((n) => n in sym), `map defines ${need.join(" ")}`);
+  check(h.e_magic === 0x5a4d, "signature MZ");
+  check(h.e_cp === Math.ceil(buf.length / 512) && h.e_cblp === buf.length % 512,
+    `e_cp ${h.e_cp} / e_cblp ${h.e_cblp} match the file size ${buf.length}`);
+  check(h.e_crlc === 0, "no relocations");
+  check(h.e_cparhdr === 2, "header is 2 paragraphs");
+  check(h.e_ip === 0 && h.e_cs === 0, `entry CS:IP = ${h.e_cs}:${h.e_ip} is 0:0`);
+  const image = buf.length - h.e_cparhdr * 16;
+  check(image === sym.__text_size + sym.__data_size, `load image ${image} = text + data`);
+  check(h.e_ss * 16 === sym.__text_size, `SS ${h.e_ss} is the paragraph after the code`);
+  check(h.e_sp === sym.__stack_top, `SP ${h.e_sp} = __stack_top`);
+  check(h.e_ss * 16 + h.e_sp <= image + h.e_minalloc * 16, "SS:SP inside load image + minalloc");
+  check(h.e_minalloc * 16 >= sym.__stack_top - sym.__data_size,
+    `minalloc ${h.e_minalloc * 16} bytes covers bss + stack (${sym.__stack_top - sym.__data_size})`);
+});
