@@ -21,3 +21,23 @@ gtest_discover_tests(engine_tests)
 add_test(NAME mkdata_reproduces_data
     COMMAND ${CMAKE_COMMAND} -DMKDATA=$<TARGET_FILE:mkdata> -DOUT=${CMAKE_BINARY_DIR}/mkdata_check
             -DDATA=${CMAKE_SOURCE_DIR}/data -P ${CMAKE_SOURCE_DIR}/tools/mkdata/compare.cmake)
+
+# ---- emulator tests: tests/emu/*.js through the Node harness (tools/harness,
+# `npm ci` there first) against the DOS build and its staged data/.
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE)
+  set(EMU_EXE ${CMAKE_BINARY_DIR}/RAYCASTR.EXE)
+  set(EMU_DATA ${CMAKE_BINARY_DIR}/data)
+  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45)
+    string(REPLACE ":" ";" t ${t})
+    list(GET t 0 name)
+    list(GET t 1 timeout)
+    add_test(NAME emu_${name} COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/${name}.js ${EMU_EXE} ${EMU_DATA})
+    set_tests_properties(emu_${name} PROPERTIES TIMEOUT ${timeout} LABELS emu)
+  endforeach()
+  add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
+      ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
+  set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)
+else()
+  message(STATUS "node not found: emulator tests (tests/emu) not registered")
+endif()
