@@ -32,6 +32,7 @@ static void step(Pov *p, i32 angle, const WallMaps *w, const u8 *cells, const Tr
     }
     if (hit != NO_WALL) return;
     fix16_16 nx = p->x + dx, ny = p->y + dy;
+    if ((u32)(nx >> 16) >= (u32)WORLD || (u32)(ny >> 16) >= (u32)WORLD) return;  // nor off the map
     if (cell_at(cells, nx >> 16, ny >> 16)) return;            // never into a wall
     p->x = nx;
     p->y = ny;

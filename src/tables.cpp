@@ -28,7 +28,7 @@ void taylor(u64 x, u64 *s, u64 *c)
 {
     u64 x2 = mul_q62(x, x);
     u64 ts = x, tc = ONE_Q62, sum_s = x, sum_c = ONE_Q62;
-    for (u32 k = 1; k <= 12; ++k) {        // the 25th power is below 2^-62
+    for (u32 k = 1; k <= 10; ++k) {        // x^21 / 21! < 2^-62 for x <= pi/4
         ts = mul_q62(ts, x2) / ((2 * k) * (2 * k + 1));
         tc = mul_q62(tc, x2) / ((2 * k - 1) * (2 * k));
         if (k & 1) sum_s -= ts, sum_c -= tc;
@@ -38,11 +38,16 @@ void taylor(u64 x, u64 *s, u64 *c)
     *c = sum_c;
 }
 
-// round(num / den * 2^shift) for num, den > 0 in the same Q format.
+// round(num / den * 2^shift) for 2^54 <= den < 2^63 in num's Q format.
+// den is cut to its top 32 bits (relative error < 2^-31) so the division
+// has a 32-bit divisor: two 386 DIVs in RAYCASTR.EXE, not a long division.
 i32 ratio(u64 num, u64 den, int shift)
 {
-    u64 d = den >> shift;                  // num / (den / 2^shift)
-    return (i32)((num + d / 2) / d);
+    int cut = 0;
+    while ((den >> cut) >> 32) ++cut;      // cut > shift for these dens
+    u64 q = num / (den >> cut);            // = num / den * 2^cut
+    int down = cut - shift;
+    return (i32)((q + ((u64)1 << (down - 1))) >> down);
 }
 
 i32 sign(i64 v) { return v < 0 ? -1 : 1; }

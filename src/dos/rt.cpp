@@ -40,8 +40,20 @@ int memcmp(const void *a, const void *b, usize n)
     return 0;
 }
 
-u64 __udivdi3(u64 n, u64 d) { return rt::udivmod64(n, d, nullptr); }
-u64 __umoddi3(u64 n, u64 d) { u64 r; rt::udivmod64(n, d, &r); return r; }
+// A 32-bit divisor, the common case (table building), takes two 386 DIVs:
+// high half, then remainder:low half.  Anything else goes the long way.
+static u64 udivmod(u64 n, u64 d, u64 *rem)
+{
+    if (d >> 32) return rt::udivmod64(n, d, rem);
+    u32 dl = (u32)d, qh, ql, r;
+    __asm__("divl %4" : "=a"(qh), "=d"(r) : "a"((u32)(n >> 32)), "d"(0u), "rm"(dl));
+    __asm__("divl %4" : "=a"(ql), "=d"(r) : "a"((u32)n), "d"(r), "rm"(dl));
+    if (rem) *rem = r;
+    return ((u64)qh << 32) | ql;
+}
+
+u64 __udivdi3(u64 n, u64 d) { return udivmod(n, d, nullptr); }
+u64 __umoddi3(u64 n, u64 d) { u64 r; udivmod(n, d, &r); return r; }
 i64 __divdi3(i64 a, i64 b) { return rt::sdiv64(a, b); }
 i64 __moddi3(i64 a, i64 b) { return rt::smod64(a, b); }
 
