@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# dev.sh run|test -- one command each for a fresh Debian 12 machine: install
+# what is missing, build into build/, then play the program or run all tests.
+set -euo pipefail
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+BUILD=$ROOT/build
+HARNESS=$ROOT/tools/harness
+
+DEBS=(cmake clang nasm binutils dosbox googletest libgtest-dev libpng-dev xvfb xdotool zip)
+
+# apt only when something is missing, so a ready machine needs no network.
+install_missing() {
+  local missing=() p
+  for p in "${DEBS[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
+  command -v node >/dev/null || missing+=(nodejs)
+  command -v npm >/dev/null || missing+=(npm)
+  [ ${#missing[@]} -eq 0 ] && return
+  local sudo=; [ "$(id -u)" -eq 0 ] || sudo=sudo
+  echo "dev.sh: installing ${missing[*]}"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# npm ci only when node_modules does not match the committed lock file.
+install_harness() {
+  if ! cmp -s "$HARNESS/package-lock.json" "$HARNESS/node_modules/.installed-lock.json" 2>/dev/null; then
+    (cd "$HARNESS" && npm ci --no-audit --no-fund)
+    cp "$HARNESS/package-lock.json" "$HARNESS/node_modules/.installed-lock.json"
+  fi
+}
+
+build() {
+  cmake -S "$ROOT" -B "$BUILD"
+  cmake --build "$BUILD" -j2
+}
+
+# A window when there is a display; otherwise a headless DOSBox-X run that
+# saves a frame as build/last-frame.png, presses ESC and prints the report.
+run() {
+  if [ -n "${DISPLAY:-}" ]; then
+    cd "$BUILD" && exec dosbox -conf "$ROOT/dosbox.conf"
+  fi
+  exec node "$HARNESS/bin/raycastr-run.js" --exe "$BUILD/RAYCASTR.EXE" --data "$BUILD/data" \
+    --keys "[{\"wait\":3000},{\"shot\":\"$BUILD/last-frame.png\"},{\"hold\":\"ESC\",\"ms\":150}]"
+}
+
+run_tests() {
+  cd "$BUILD" && exec ctest --output-on-failure -j2
+}
+
+case "${1:-}" in
+  run) install_missing; install_harness; build; run ;;
+  test) install_missing; install_harness; build; run_tests ;;
+  *) echo "usage: tools/dev.sh run|test" >&2; exit 2 ;;
+esac
