@@ -1,0 +1,119 @@
+#!/usr/bin/env node
+// golden -- the golden-frame check.  For every POV in tests/golden/povs.txt:
+//   host    render with raycastr-host, compare with tests/golden/<name>.pcx/.txt
+//   dos     render with RAYCASTR.EXE in an emulator (--emulator dosbox-x|dosbox074,
+//           --extra "/C" for more switches), compare with the same files
+//   update  re-render the goldens with raycastr-host and list what changed
+// A mismatch writes expected / actual / difference PNGs and an HTML page side
+// by side under --out (default build/golden-diff) and prints the page's path.
+"use strict";
+const fs = require("fs");
+const path = require("path");
+const { execFileSync } = require("child_process");
+const { parseArgs } = require("util");
+const harness = require("../lib");
+
+const ROOT = path.resolve(__dirname, "../../..");
+const GOLDEN = path.join(ROOT, "tests/golden");
+
+function povs() {
+  return fs.readFileSync(path.join(GOLDEN, "povs.txt"), "utf8").split("\n")
+    .filter((l) => l.trim() && !l.startsWith("#"))
+    .map((l) => { const [name, scene, x, y, deg] = l.trim().split(/\s+/); return { name, scene, x, y, deg }; });
+}
+
+function renderHost(host, p, dir) {
+  const out = path.join(dir, p.name);
+  execFileSync(host, [`data/${p.scene}`, `/POV:${p.x},${p.y},${p.deg}`, `/SHOT:${out}.pcx`, `/VIEW:${out}.txt`],
+    { cwd: ROOT, stdio: ["ignore", "pipe", "inherit"] });
+  return { pcx: fs.readFileSync(`${out}.pcx`), txt: fs.readFileSync(`${out}.txt`) };
+}
+
+async function renderDos(o, p) {
+  const r = await harness.run({
+    exe: o.exe, data: o.data, emulator: o.emulator, cycles: "fixed 50000", timeoutMs: 60000,
+    args: `DATA\\${p.scene} /POV:${p.x},${p.y},${p.deg} /SHOT:S.PCX /VIEW:S.TXT ${o.extra}`,
+    readFiles: ["S.PCX", "S.TXT"],
+  });
+  if (r.errorlevel !== 0) throw new Error(`${p.name}: errorlevel ${r.errorlevel}: ${r.lines.join(" / ")}`);
+  return { pcx: r.files["S.PCX"], txt: r.files["S.TXT"] };
+}
+
+// Differing pixels in red over a dimmed expected frame.
+function diffPng(a, b) {
+  const data = new Uint8Array(a.data.length);
+  let n = 0;
+  for (let i = 0; i < a.indices.length; i++) {
+    const same = a.indices[i] === b.indices[i];
+    n += !same;
+    for (let c = 0; c < 3; c++) data[i * 4 + c] = same ? a.data[i * 4 + c] >> 2 : c === 0 ? 255 : 0;
+    data[i * 4 + 3] = 255;
+  }
+  return { png: harness.encodePng({ width: a.width, height: a.height, data }), pixels: n };
+}
+
+function report(outDir, name, expected, actual) {
+  fs.mkdirSync(outDir, { recursive: true });
+  const e = harness.decodePcx(expected), a = harness.decodePcx(actual);
+  const d = e.width === a.width && e.height === a.height ? diffPng(e, a) : { png: null, pixels: "all" };
+  fs.writeFileSync(path.join(outDir, `${name}.expected.png`), harness.encodePng(e));
+  fs.writeFileSync(path.join(outDir, `${name}.actual.png`), harness.encodePng(a));
+  if (d.png) fs.writeFileSync(path.join(outDir, `${name}.diff.png`), d.png);
+  const page = path.join(outDir, `${name}.html`);
+  fs.writeFileSync(page, `<!doctype html><title>${name}</title><h1>${name}: ${d.pixels} pixels differ</h1>
+<table><tr><th>expected<th>actual<th>difference</tr><tr>${["expected", "actual", "diff"]
+    .map((k) => `<td><img width=640 src="${name}.${k}.png">`).join("")}</tr></table>`);
+  return page;
+}
+
+function compare(o, p, got) {
+  const want = { pcx: fs.readFileSync(path.join(GOLDEN, `${p.name}.pcx`)), txt: fs.readFileSync(path.join(GOLDEN, `${p.name}.txt`)) };
+  const bad = [];
+  if (!want.pcx.equals(got.pcx)) bad.push(`frame differs: see ${report(o.out, p.name, want.pcx, got.pcx)}`);
+  if (!want.txt.equals(got.txt)) bad.push("/VIEW text differs");
+  console.log(`${bad.length ? "FAIL" : "ok  "} ${p.name}${bad.length ? ": " + bad.join("; ") : ""}`);
+  return bad.length === 0;
+}
+
+function update(o) {
+  const tmp = fs.mkdtempSync(path.join(require("os").tmpdir(), "golden-"));
+  for (const p of povs()) {
+    const got = renderHost(o.host, p, tmp);
+    const file = (ext) => path.join(GOLDEN, `${p.name}.${ext}`);
+    const changed = !fs.existsSync(file("pcx")) || !fs.readFileSync(file("pcx")).equals(got.pcx) ||
+      !fs.readFileSync(file("txt")).equals(got.txt);
+    fs.writeFileSync(file("pcx"), got.pcx);
+    fs.writeFileSync(file("txt"), got.txt);
+    fs.writeFileSync(file("png"), harness.pcxToPng(got.pcx));
+    console.log(`${changed ? "CHANGED  " : "unchanged"} ${p.name}`);
+  }
+}
+
+async function main() {
+  const { values: o, positionals: [mode] } = parseArgs({
+    allowPositionals: true,
+    options: {
+      host: { type: "string", default: path.join(ROOT, "build/raycastr-host") },
+      exe: { type: "string", default: path.join(ROOT, "build/RAYCASTR.EXE") },
+      data: { type: "string", default: path.join(ROOT, "build/data") },
+      emulator: { type: "string", default: "dosbox-x" }, extra: { type: "string", default: "" },
+      out: { type: "string", default: path.join(ROOT, "build/golden-diff") },
+    },
+  });
+  const t0 = Date.now();
+  if (mode === "update") return update(o);
+  if (mode !== "host" && mode !== "dos") throw new Error("usage: golden.js host|dos|update [options]");
+  let ok = true;
+  if (mode === "host") {
+    const tmp = fs.mkdtempSync(path.join(require("os").tmpdir(), "golden-"));
+    for (const p of povs()) ok = compare(o, p, renderHost(o.host, p, tmp)) && ok;
+  } else {
+    const list = povs();
+    const worker = async () => { for (let p; (p = list.shift());) ok = compare(o, p, await renderDos(o, p)) && ok; };
+    await Promise.all([worker(), worker()]);                  // two emulators at a time
+  }
+  console.log(`golden ${mode} ${o.emulator === "dosbox-x" || mode === "host" ? "" : o.emulator + " "}${o.extra}: ${ok ? "passed" : "FAILED"} in ${((Date.now() - t0) / 1000).toFixed(1)} s wall`);
+  process.exitCode = ok ? 0 : 1;
+}
+
+main().catch((e) => { console.error(e.message); process.exitCode = 1; });
