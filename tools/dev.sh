@@ -41,7 +41,7 @@ run() {
     cd "$BUILD" && exec dosbox -conf "$ROOT/dosbox.conf"
   fi
   exec node "$HARNESS/bin/raycastr-run.js" --exe "$BUILD/RAYCASTR.EXE" --data "$BUILD/data" \
-    --keys "[{\"wait\":3000},{\"shot\":\"$BUILD/last-frame.png\"},{\"hold\":\"ESC\",\"ms\":150}]"
+    --keys "[{\"waitVideo\":\"640x400\"},{\"wait\":3000},{\"shot\":\"$BUILD/last-frame.png\"},{\"hold\":\"ESC\",\"ms\":150}]"
 }
 
 run_tests() {

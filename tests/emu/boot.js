@@ -1,13 +1,14 @@
 // boot.js -- DOSBox-X: RAYCASTR.EXE runs in mode 13h until ESC reaches its
 // int 9 handler, then prints the report, exits 0 and the shell carries on in
-// text mode.  Cycles stay at 3000 because the report's f/s is checked.
+// text mode.  Cycles stay at 3000 because the report's f/s is checked.  ESC
+// waits for mode 13h: the handler is installed only after start-up work.
 "use strict";
 const { harness, paths, test, checkReport } = require("./common");
 
 test("boot", async (check) => {
   const r = await harness.run({
-    ...paths(), cycles: "fixed 3000", timeoutMs: 30000, finalShot: true,
-    keys: [{ wait: 1500 }, { shot: "running" }, { hold: "ESC", ms: 150 }],
+    ...paths(), cycles: "fixed 3000", timeoutMs: 50000, finalShot: true,
+    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { shot: "running" }, { hold: "ESC", ms: 150 }],
   });
   const [running, final] = r.shots;
   check(running.width === 640 && running.height === 400, `mode 13h while running (${running.width}x${running.height})`);

@@ -69,7 +69,10 @@ class Session {
       for (const w of this.waiters) (this.seen(w.text) ? w.resolve() : pending.push(w));
       this.waiters = pending;
     });
-    ci.events().onFrameSize((w, h) => this.frameSizes.push([w, h]));
+    ci.events().onFrameSize((w, h) => {
+      this.frameSizes.push([w, h]);
+      if (this.onVideo) this.onVideo(`${w}x${h}`);
+    });
   }
 
   seen(text) { return cleanText(this.raw).includes(text); }
@@ -91,6 +94,7 @@ class Session {
       else if ("hold" in s) await this.hold(keyCode(s.hold), s.ms ?? 100);
       else if ("wait" in s) await sleep(s.wait);
       else if ("waitFor" in s) await this.waitStep(s);
+      else if ("waitVideo" in s) await this.waitVideo(s.waitVideo);
       else this.shots.push(await this.shot(s.shot));
     }
   }
@@ -105,6 +109,15 @@ class Session {
     const seen = new Promise((resolve) => this.waitFor(waitFor, resolve));
     if (!timeout) return seen;
     return withTimeout(seen, timeout, () => `"${waitFor}" did not appear`);
+  }
+
+  // Resolves once the screen has the size "WxH" (mode 13h: "640x400").
+  waitVideo(size) {
+    const now = this.frameSizes.at(-1);
+    if (now && `${now[0]}x${now[1]}` === size) return Promise.resolve();
+    return new Promise((resolve) => {
+      this.onVideo = (seen) => { if (seen === size) { this.onVideo = null; resolve(); } };
+    });
   }
 
   partial() { return cleanText(this.raw); }

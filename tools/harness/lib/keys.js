@@ -2,7 +2,7 @@
 // emulator, starting when the batch is about to run the program.  Keys are
 // GLFW codes or the names below.
 //   {"press": K} {"release": K} {"hold": K, "ms": N} {"wait": N}
-//   {"waitFor": "text", "timeout": N} {"shot": "name"}
+//   {"waitFor": "text", "timeout": N} {"waitVideo": "640x400"} {"shot": "name"}
 "use strict";
 
 const KEY_CODES = {
@@ -18,7 +18,7 @@ function keyCode(k) {
   throw new Error(`unknown key: ${k}`);
 }
 
-const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "shot"];
+const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "waitVideo", "shot"];
 
 function checkScript(script) {
   if (!Array.isArray(script)) throw new Error("key script must be a JSON array");
