@@ -19,25 +19,27 @@ set(CORE_SOURCES
     src/cast.cpp
     src/draw.cpp
     src/present.cpp
+    src/routines.cpp
     src/move.cpp
     src/options.cpp
     src/engine.cpp
     src/game.cpp)
 
 # ---- host ------------------------------------------------------------------
-add_library(rc_core STATIC ${CORE_SOURCES} src/host/platform.cpp)
+add_library(rc_core STATIC ${CORE_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
 target_include_directories(rc_core PUBLIC src)
 target_compile_options(rc_core PRIVATE -Wall -Wextra)
 add_executable(raycastr-host src/host/main.cpp)
 target_link_libraries(raycastr-host rc_core)
 add_subdirectory(tools/mkdata)
+add_subdirectory(tools/stages)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
 dos_executable(NAME RAYCASTR.EXE
-    SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp
+    SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp src/dos/asm_routines.cpp
     NOBUILTIN src/dos/rt.cpp
-    ASM asm/start.asm asm/keyboard.asm asm/timer.asm)
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/draw.asm asm/present.asm)
 
 # ---- tests -----------------------------------------------------------------
 enable_testing()
