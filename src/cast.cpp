@@ -10,6 +10,7 @@
 //  * a POV exactly on a boundary looking back at it sees that boundary at
 //    distance 0 (clamped to MIN_DISTANCE) instead of skipping it.
 #include "cast.h"
+#include "routines.h"
 
 namespace {
 constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;   // cross coordinate must stay below
@@ -61,13 +62,13 @@ AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 ang
 RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
 {
     RayHit best{0, false, 0, 0x7FFFFFFF};
-    AxisHit hx = ray_xz(w, t, x, y, angle);
+    AxisHit hx = active_routines->ray_xz(w, t, x, y, angle);
     if (hx.face) {
         u8 col = (u8)((hx.cross >> 16) & (TEX - 1));
         best = RayHit{hx.face, true, faces_east(angle) ? col : (u8)(TEX - 1 - col),
                       (fix16_16)((i64)abs32(hx.along - x) * t->sec_abs[angle])};
     }
-    AxisHit hy = ray_yz(w, t, x, y, angle);
+    AxisHit hy = active_routines->ray_yz(w, t, x, y, angle);
     if (hy.face) {
         fix16_16 len = (fix16_16)((i64)abs32(hy.along - y) * t->csc_abs[angle]);
         if (len < best.length) {

@@ -1,5 +1,6 @@
 // draw.cpp -- see draw.h.
 #include "draw.h"
+#include "routines.h"
 
 void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step)
 {
@@ -36,7 +37,7 @@ static void draw_column(const Column &c, int i, const HeightTables *h, const u8 
         return;
     }
     const u8 AUX *tex = textures + (u32)(c.style - 1) * TEXTURE_BYTES + c.texcol * TEX;
-    draw_slice(screen + top * VIEW_W + i, tex, rows, offset, step);
+    active_routines->draw_slice(screen + top * VIEW_W + i, tex, rows, offset, step);
 }
 
 void draw_frame(const View *v, const HeightTables *h, const u8 AUX *textures,
@@ -45,7 +46,7 @@ void draw_frame(const View *v, const HeightTables *h, const u8 AUX *textures,
     i32 hmin = h->height[v->farthest];                    // the seed's test:
     if (hmin < VIEW_H) {                                  // walls cover the view?
         i32 top = (VIEW_H - hmin) >> 1;
-        fill_floor_ceiling(screen, top, top + hmin, ceiling, floor);
+        active_routines->fill_floor_ceiling(screen, top, top + hmin, ceiling, floor);
     }
     for (int i = 0; i < VIEW_W; ++i) draw_column(v->col[i], i, h, textures, screen);
 }

@@ -5,6 +5,7 @@
 #include "keys.h"
 #include "options.h"
 #include "platform.h"
+#include "routines.h"
 
 namespace {
 
@@ -113,6 +114,7 @@ int game_main(int argc, const char **argv)
     Options o;
     Text err;
     if (!parse_options(argc, argv, &o, &err)) quit(err, 1);
+    if (o.cpp) active_routines = &CPP_ROUTINES;
     if (o.help) {
         plat::con_write(HELP_TEXT, str_len(HELP_TEXT));
         return 0;

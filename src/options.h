@@ -11,6 +11,7 @@ struct Options {
     const char *view = nullptr;       // /VIEW:file.txt
     i32 frames = -1;                  // /FRAMES:n (-1: until ESC)
     bool help = false;                // /?
+    bool cpp = false;                 // /C: the C++ routines, not the asm ones
 };
 
 // Parses argv[1..]; on a bad switch returns false with the message in *err.

@@ -1,6 +1,7 @@
 // present.cpp -- see present.h.
 #include "present.h"
 #include "palette.h"
+#include "routines.h"
 
 void blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows)
 {
@@ -10,12 +11,12 @@ void blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows)
 
 void present_view(const u8 FRAME *screen, u8 AUX *video)
 {
-    blit(screen, VIEW_W, video + VIEW_Y * SCREEN_W + VIEW_X, VIEW_W, VIEW_H);
+    active_routines->blit(screen, VIEW_W, video + VIEW_Y * SCREEN_W + VIEW_X, VIEW_W, VIEW_H);
 }
 
 void present_face(const u8 FRAME *face, u8 AUX *video)
 {
-    blit(face, FACE_W, video + FACE_Y * SCREEN_W + FACE_X, FACE_W, FACE_H);
+    active_routines->blit(face, FACE_W, video + FACE_Y * SCREEN_W + FACE_X, FACE_W, FACE_H);
 }
 
 static void rect(u8 AUX *video, i32 x, i32 y, i32 w, i32 h, u8 color)

@@ -1,0 +1,7 @@
+// fast_routines.cpp (host) -- the host build has no assembly: its "fast"
+// set is the C++ one.
+#include "../routines.h"
+#include "../draw.h"
+#include "../present.h"
+
+const Routines FAST_ROUTINES = {ray_xz, ray_yz, draw_slice, fill_floor_ceiling, blit};

@@ -1,0 +1,7 @@
+// routines.cpp -- see routines.h.
+#include "routines.h"
+#include "draw.h"
+#include "present.h"
+
+const Routines CPP_ROUTINES = {ray_xz, ray_yz, draw_slice, fill_floor_ceiling, blit};
+const Routines *active_routines = &FAST_ROUTINES;
