@@ -40,6 +40,7 @@ dos_executable(NAME RAYCASTR.EXE
     SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp src/dos/asm_routines.cpp
     NOBUILTIN src/dos/rt.cpp
     ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/draw.asm asm/present.asm)
+include(cmake/dist.cmake)              # `dist`: build/RAYCASTR.ZIP
 
 # ---- tests -----------------------------------------------------------------
 enable_testing()

@@ -38,6 +38,14 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
   set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)
+  # The release archive (cmake/dist.cmake), built first by the dist_zip fixture.
+  if(TARGET dist)
+    add_test(NAME dist_zip COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dist)
+    add_test(NAME emu_dist COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/dist.js
+        ${CMAKE_BINARY_DIR}/RAYCASTR.ZIP ${CMAKE_SOURCE_DIR}/data $<TARGET_FILE:raycastr-host>)
+    set_tests_properties(dist_zip PROPERTIES FIXTURES_SETUP dist TIMEOUT 120)
+    set_tests_properties(emu_dist PROPERTIES FIXTURES_REQUIRED dist TIMEOUT 60 LABELS emu)
+  endif()
   # Golden frames (tests/golden): RAYCASTR.EXE in both emulators must equal
   # the committed raycastr-host renders byte for byte.
   set(GOLDEN ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/harness/bin/golden.js)

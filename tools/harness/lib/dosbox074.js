@@ -7,7 +7,7 @@ const os = require("os");
 const path = require("path");
 const { spawn } = require("child_process");
 const { makeBatch, parseConsole } = require("./batch");
-const { driveFiles } = require("./files");
+const { driveFor } = require("./files");
 
 const LOG = "RUNLOG.TXT";
 
@@ -18,13 +18,13 @@ function dosboxConf(dir, { cputype, cycles }) {
 }
 
 async function runDosbox074(opts) {
-  const { exe, data, args = "", cputype = "386", cycles = "fixed 3000",
+  const { exe, args = "", cputype = "386", cycles = "fixed 3000",
     timeoutMs = 60000, readFiles = [], keepDir = false } = opts;
   if (opts.keys && opts.keys.length) throw new Error("DOSBox 0.74 runs take no key script");
   const t0 = Date.now();
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "raycastr-"));
   try {
-    for (const f of driveFiles(exe, data)) {
+    for (const f of driveFor(opts)) {
       fs.mkdirSync(path.dirname(path.join(dir, f.path)), { recursive: true });
       fs.writeFileSync(path.join(dir, f.path), f.contents);
     }

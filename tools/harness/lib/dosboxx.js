@@ -3,7 +3,7 @@
 "use strict";
 const path = require("path");
 const { makeBatch, cleanText, parseConsole, MARK_RUN, MARK_END } = require("./batch");
-const { driveFiles } = require("./files");
+const { driveFor } = require("./files");
 const { keyCode, checkScript } = require("./keys");
 
 let emulators = null;
@@ -26,12 +26,12 @@ function dosboxConf({ cputype, cycles }) {
 }
 
 async function runDosboxX(opts) {
-  const { exe, data, args = "", cputype = "386", cycles = "fixed 3000",
+  const { exe, args = "", cputype = "386", cycles = "fixed 3000",
     keys = [], timeoutMs = 60000, readFiles = [], finalShot = false } = opts;
   checkScript(keys);
   const t0 = Date.now();
   const program = path.basename(exe).toUpperCase();
-  const files = driveFiles(exe, data);
+  const files = driveFor(opts);
   files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args })) });
   const ci = await loadEmulators().dosboxXNode([
     ...files.map((f) => ({ path: f.path, contents: new Uint8Array(f.contents) })),

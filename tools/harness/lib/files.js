@@ -11,13 +11,26 @@ function driveFiles(exe, dataDir) {
   return files;
 }
 
+// [{path, contents}] for every file under dir, at the same place on C: --
+// a directory laid out as a user would unpack it (e.g. RAYCASTR.ZIP).
+function dirFiles(dir) {
+  const files = [];
+  walk(dir, "", files);
+  return files;
+}
+
+// opts.drive (a directory) or else opts.exe + opts.data.
+function driveFor({ drive, exe, data }) {
+  return drive ? dirFiles(drive) : driveFiles(exe, data);
+}
+
 function walk(dir, prefix, files) {
   for (const e of fs.readdirSync(dir, { withFileTypes: true })) {
     const full = path.join(dir, e.name);
-    const rel = `${prefix}/${e.name}`;
+    const rel = prefix ? `${prefix}/${e.name}` : e.name;
     if (e.isDirectory()) walk(full, rel, files);
     else files.push({ path: rel, contents: fs.readFileSync(full) });
   }
 }
 
-module.exports = { driveFiles };
+module.exports = { driveFiles, dirFiles, driveFor };

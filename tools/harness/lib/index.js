@@ -1,5 +1,6 @@
 // index.js -- the harness API: run(opts) in either emulator.
-//   opts: exe, data, args, emulator ("dosbox-x" | "dosbox074"), cputype,
+//   opts: exe, data (or drive: a directory that becomes C: as it is, exe
+//         then only names the program), args, emulator ("dosbox-x" | "dosbox074"), cputype,
 //         cycles, keys (script, see keys.js), timeoutMs, readFiles,
 //         finalShot, onOutput
 //   result: lines (the program's console lines), errorlevel, shellContinued,

@@ -1,0 +1,62 @@
+// dist.js -- the release archive as a user gets it: RAYCASTR.ZIP holds
+// exactly RAYCASTR.EXE, DATA\ (every data/ file, upper case), DOSBOX.CONF
+// and README.TXT; the text files have CR LF line ends; README.TXT lists
+// every switch `raycastr-host /?` does.  Unzipped into an empty directory
+// that alone becomes C:, `C:\RAYCASTR.EXE` with no arguments finds
+// DATA\DEMO.SCN itself, runs in mode 13h until ESC and reports.
+//   node dist.js RAYCASTR.ZIP DATA_DIR RAYCASTR-HOST
+"use strict";
+const fs = require("fs");
+const os = require("os");
+const path = require("path");
+const { execFileSync } = require("child_process");
+const { harness, test, checkReport } = require("./common");
+
+const [zip, dataDir, host] = process.argv.slice(2);
+
+function expectedNames() {
+  const data = fs.readdirSync(dataDir).filter((n) => !n.startsWith(".")).map((n) => `DATA/${n.toUpperCase()}`);
+  return ["RAYCASTR.EXE", "DOSBOX.CONF", "README.TXT", ...data].sort();
+}
+
+// `unzip -Z1` lists one member a line.
+const members = () => execFileSync("unzip", ["-Z1", zip], { encoding: "latin1" }).split("\n").filter(Boolean).sort();
+
+// Every line, the last one too, ends in CR LF; no bare CR or LF anywhere.
+function onlyCrLf(buf) {
+  const t = buf.toString("latin1");
+  return t.endsWith("\r\n") && !/\r(?!\n)|(?<!\r)\n/.test(t);
+}
+
+function checkText(check, dir) {
+  const readme = fs.readFileSync(path.join(dir, "README.TXT"));
+  const conf = fs.readFileSync(path.join(dir, "DOSBOX.CONF"));
+  check(onlyCrLf(readme), "README.TXT has only CR LF line ends");
+  check(onlyCrLf(conf), "DOSBOX.CONF has only CR LF line ends");
+  const c = conf.toString("latin1");
+  check(/^cputype=386\r$/m.test(c) && /^cycles=fixed 3000\r$/m.test(c), "DOSBOX.CONF: cputype=386, cycles=fixed 3000");
+  check(/^mount c \.\r$/m.test(c) && /^RAYCASTR\.EXE\r$/m.test(c), "DOSBOX.CONF mounts its own folder and starts RAYCASTR.EXE");
+  const help = execFileSync(host, ["/?"], { encoding: "latin1" });
+  const switches = [...help.matchAll(/^\s+(\/\S+)/gm)].map((m) => m[1]);
+  const missing = switches.filter((s) => !readme.toString("latin1").includes(s));
+  check(switches.length > 0 && missing.length === 0, `README.TXT lists every switch of /? (${switches.join(" ")})${missing.length ? "; missing " + missing.join(" ") : ""}`);
+}
+
+test("dist", async (check) => {
+  const got = members(), want = expectedNames();
+  check(JSON.stringify(got) === JSON.stringify(want), `ZIP holds exactly ${want.length} files: ${got.join(" ")}`);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), "raycastr-dist-"));
+  try {
+    execFileSync("unzip", ["-q", zip, "-d", dir]);
+    checkText(check, dir);
+    const r = await harness.run({
+      drive: dir, exe: "RAYCASTR.EXE", cycles: "fixed 20000", timeoutMs: 60000,
+      keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { hold: "ESC", ms: 150 }],
+    });
+    checkReport(check, r.lines);
+    check(r.lines[6] === "Position: 224 288 0.00", `DEMO.SCN's start position: ${r.lines[6]}`);
+    check(r.errorlevel === 0, `errorlevel ${r.errorlevel} = 0`);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+});
