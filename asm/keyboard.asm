@@ -92,7 +92,7 @@ unhook:
         cmp     [dword cs:si],0         ; never hooked (or already restored)?
         je      short @@done
         push    ds
-        lds     dx,[cs:si]        ; ds:dx = old vector
+        lds     dx,[cs:si]              ; ds:dx = old vector
         mov     ah,25h
         int     21h
         pop     ds

@@ -1,10 +1,15 @@
-; timer.asm -- int 8 tick counter (18.2 Hz, PIT left as the BIOS set it)
-; and the PIT channel 0 latch used for per-stage timing.
+; timer.asm -- int 8 tick counter and a fine clock for per-stage timing.
+;
+; The PIT's channel 0 keeps the BIOS rate (divisor 65536, 18.2 Hz) but is
+; switched from mode 3 (square wave, counts down by two, twice a period) to
+; mode 2 (rate generator, counts 65536..1 once a period), so that
+; ticks * 65536 + (65536 - count) is a clock of 1193182 Hz.  Mode 3 is put
+; back on restore.
 BITS 16
 CPU 386
 
 extern dgroup_seg
-global timer_ticks, asm_timer_install, asm_timer_restore, asm_pit_count
+global timer_ticks, asm_timer_install, asm_timer_restore, asm_pit_clock
 
 section .text
 ; int 8: count the tick, then run the BIOS handler so its clock stays right.
@@ -43,6 +48,8 @@ asm_timer_install:
         mov     ax,2508h
         int     21h
         pop     ds
+        mov     al,34h                  ; counter 0, mode 2 (rate generator)
+        call    set_pit
         pop     es
         pop     ebx
         o32 ret
@@ -52,26 +59,45 @@ asm_timer_restore:
         cmp     [dword cs:old08],0      ; hooked?
         je      short @@done
         push    ds
-        lds     dx,[cs:old08]     ; ds:dx = BIOS handler
+        lds     dx,[cs:old08]           ; ds:dx = BIOS handler
         mov     ax,2508h
         int     21h
         pop     ds
         mov     [dword cs:old08],0      ; restore only once
+        mov     al,36h                  ; counter 0, mode 3 (square wave)
+        call    set_pit
 @@done: o32 ret
 
-; extern "C" u16 asm_pit_count(void)  -- PIT channel 0 count (counts down)
-asm_pit_count:
-        pushf
-        cli                             ; latch and both reads together
-        xor     al,al                   ; counter 0, latch command
+; extern "C" u32 asm_pit_clock(void)  -- 1193182 Hz since install
+; register map: ecx = ticks before the latch, ax = count, edx = ticks after
+asm_pit_clock:
+@@again:
+        mov     ecx,[dword timer_ticks] ; t0 = timer_ticks
+        xor     al,al                   ; latch counter 0
         out     43h,al
-        in      al,40h                  ; low byte
+        in      al,40h                  ; count low byte
         mov     ah,al
-        in      al,40h                  ; high byte
-        xchg    al,ah                   ; ax = count
-        popf
+        in      al,40h                  ; count high byte
+        xchg    al,ah                   ; ax = count (0 means 65536)
+        mov     edx,[dword timer_ticks] ; a tick between the reads?
+        cmp     edx,ecx
+        jne     short @@again           ; then read again
+        neg     ax                      ; ax = 65536 - count (mod 65536)
         movzx   eax,ax
+        shl     ecx,16                  ; eax = t0 * 65536 + (65536 - count)
+        add     eax,ecx
         o32 ret
+
+; set_pit(al = mode command): divisor 65536, the BIOS rate
+set_pit:
+        pushf
+        cli
+        out     43h,al                  ; counter 0, low+high byte, mode
+        xor     al,al
+        out     40h,al                  ; divisor low  = 0
+        out     40h,al                  ; divisor high = 0 (65536)
+        popf
+        ret
 
 old08:  dd 0                            ; BIOS int 8 handler
 

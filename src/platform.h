@@ -43,7 +43,7 @@ bool break_requested();                          // Ctrl-Break or Ctrl-C seen
 void timer_open();                               // int 8 tick counter
 void timer_close();
 u32 ticks();                                     // 18.2 Hz since timer_open
-u16 pit_count();                                 // PIT channel 0 latch
+u32 clock();                                     // 1193182 Hz (PIT), for stage timing
 
 // ---- leaving ----------------------------------------------------------------
 [[noreturn]] void exit(int code);                // every service closed first

@@ -7,7 +7,7 @@ void asm_input_install();
 void asm_input_restore();
 void asm_timer_install();
 void asm_timer_restore();
-u16 asm_pit_count();
+u32 asm_pit_clock();
 [[noreturn]] void asm_exit(int code);
 extern volatile u8 kb_state[256];
 extern volatile u8 kb_hit[256];
@@ -188,7 +188,7 @@ void timer_close()
 }
 
 u32 ticks() { return timer_ticks; }
-u16 pit_count() { return asm_pit_count(); }
+u32 clock() { return asm_pit_clock(); }
 
 // ---- leaving: the one way out -------------------------------------------------
 void exit(int code)

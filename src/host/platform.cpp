@@ -77,7 +77,7 @@ bool break_requested() { return false; }
 void timer_open() {}
 void timer_close() {}
 u32 ticks() { return 0; }
-u16 pit_count() { return 0; }
+u32 clock() { return 0; }
 
 void exit(int code)
 {
