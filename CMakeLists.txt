@@ -20,6 +20,7 @@ set(CORE_SOURCES
     src/draw.cpp
     src/present.cpp
     src/routines.cpp
+    src/selftest.cpp
     src/move.cpp
     src/options.cpp
     src/engine.cpp

@@ -5,11 +5,12 @@
 #include "keys.h"
 #include "options.h"
 #include "platform.h"
-#include "routines.h"
+#include "selftest.h"
 
 namespace {
 
 constexpr i32 MAX_TICKS_PER_FRAME = 8;   // a stalled frame does not teleport
+constexpr int SELFTEST_FRAMES = 60;
 constexpr i32 FACE_TICKS = 9;            // face frame changes about twice a second
 constexpr const char *DEFAULT_SCENE = "data/DEMO.SCN";
 
@@ -44,6 +45,20 @@ int batch(Engine *e, const Options &o)
     if (o.view && !write_view_text(e, o.view)) quit(t.str("RAYCASTR: ").str(o.view).str(": cannot be written"), 4);
     plat::video_close();
     return 0;
+}
+
+// /SELFTEST: the asm routines against the C++ ones in mode 13h, then the
+// summary (and the first mismatches) in text mode; errorlevel 1 on any.
+int selftest(Engine *e)
+{
+    start_video(e);
+    SelftestResult r;
+    selftest_rays(e, CPP_ROUTINES, FAST_ROUTINES, &r);
+    selftest_frames(e, CPP_ROUTINES, FAST_ROUTINES, SELFTEST_FRAMES, &r);
+    plat::video_close();
+    say(r.first);
+    say(selftest_summary(r));
+    return r.mismatches ? 1 : 0;
 }
 
 u8 held_input()
@@ -125,6 +140,7 @@ int game_main(int argc, const char **argv)
             quit(err.str("RAYCASTR: /POV is inside a wall"), 1);
         engine.pov = Pov{o.pov_x << 16, o.pov_y << 16, o.pov_angle};
     }
+    if (o.selftest) return selftest(&engine);
     if (o.shot || o.view) return batch(&engine, o);
     start_video(&engine);
     Stats s = event_loop(&engine, o.frames);

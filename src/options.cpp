@@ -10,6 +10,7 @@ const char HELP_TEXT[] =
     "  /VIEW:file.txt  write that frame's per-column cast results, exit\n"
     "  /FRAMES:n       stop after n frames (as if ESC was pressed)\n"
     "  /C              draw with the C++ routines instead of the 386 assembly ones\n"
+    "  /SELFTEST       compare the assembly routines with the C++ ones, then exit\n"
     "  /?              this list\n"
     "Keys: arrows move and turn, + and - change the wall height, ESC quits.\n";
 
@@ -37,6 +38,7 @@ static bool option(const char *a, Options *o)
 {
     if (equal_nocase(a, "/?")) return o->help = true;
     if (equal_nocase(a, "/C")) return o->cpp = true;
+    if (equal_nocase(a, "/SELFTEST")) return o->selftest = true;
     if (starts_nocase(a, "/POV:")) return pov(a + 5, o);
     if (starts_nocase(a, "/SHOT:")) return file_arg(a + 6, &o->shot);
     if (starts_nocase(a, "/VIEW:")) return file_arg(a + 6, &o->view);

@@ -12,6 +12,7 @@ struct Options {
     i32 frames = -1;                  // /FRAMES:n (-1: until ESC)
     bool help = false;                // /?
     bool cpp = false;                 // /C: the C++ routines, not the asm ones
+    bool selftest = false;            // /SELFTEST: asm against C++, then exit
 };
 
 // Parses argv[1..]; on a bad switch returns false with the message in *err.

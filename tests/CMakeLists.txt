@@ -17,6 +17,12 @@ target_link_libraries(engine_tests rc_core GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(engine_tests)
 
+# /SELFTEST's comparison code catches deliberately wrong routines.
+add_executable(selftest_tests unit/test_selftest.cpp)
+target_link_libraries(selftest_tests rc_core GTest::gtest_main)
+target_compile_definitions(selftest_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(selftest_tests)
+
 # The committed data/*.PCX must be exactly what tools/mkdata generates.
 add_test(NAME mkdata_reproduces_data
     COMMAND ${CMAKE_COMMAND} -DMKDATA=$<TARGET_FILE:mkdata> -DOUT=${CMAKE_BINARY_DIR}/mkdata_check
@@ -28,7 +34,7 @@ find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
   set(EMU_EXE ${CMAKE_BINARY_DIR}/RAYCASTR.EXE)
   set(EMU_DATA ${CMAKE_BINARY_DIR}/data)
-  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:90)
+  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:90 selftest:90)
     string(REPLACE ":" ";" t ${t})
     list(GET t 0 name)
     list(GET t 1 timeout)
