@@ -28,6 +28,31 @@ add_test(NAME mkdata_reproduces_data
     COMMAND ${CMAKE_COMMAND} -DMKDATA=$<TARGET_FILE:mkdata> -DOUT=${CMAKE_BINARY_DIR}/mkdata_check
             -DDATA=${CMAKE_SOURCE_DIR}/data -P ${CMAKE_SOURCE_DIR}/tools/mkdata/compare.cmake)
 
+# ---- fuzzing (tests/fuzz): libFuzzer targets for the scene parser and the PCX
+# decoder, built by clang++ from the same core sources with ASan and UBSan.
+find_program(FUZZ_CXX NAMES clang++-14 clang++)
+if(FUZZ_CXX)
+  set(FUZZ_SOURCES text.cpp reader.cpp scene.cpp pcx.cpp host/platform.cpp)
+  list(TRANSFORM FUZZ_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/)
+  foreach(t scene pcx)
+    set(src ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${t}.cpp)
+    add_custom_command(OUTPUT fuzz_${t}
+        COMMAND ${FUZZ_CXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                -I${CMAKE_SOURCE_DIR}/src -I${CMAKE_CURRENT_SOURCE_DIR}/fuzz ${src} ${FUZZ_SOURCES} -o fuzz_${t}
+        DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/input_file.h ${FUZZ_SOURCES}
+        IMPLICIT_DEPENDS CXX ${src})
+    add_custom_target(fuzz_${t}_build ALL DEPENDS fuzz_${t})
+    # Seeds, regressions and data/ are replayed first, then 200000 executions.
+    add_test(NAME fuzz_${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh
+        ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${t} 200000 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${t}_work
+        ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regress/${t}
+        ${CMAKE_SOURCE_DIR}/data)
+    set_tests_properties(fuzz_${t} PROPERTIES TIMEOUT 360 LABELS fuzz)
+  endforeach()
+else()
+  message(STATUS "clang++ not found: fuzz tests (tests/fuzz) not registered")
+endif()
+
 # ---- emulator tests: tests/emu/*.js through the Node harness (tools/harness,
 # `npm ci` there first) against the DOS build and its staged data/.
 find_program(NODE_EXECUTABLE node)
