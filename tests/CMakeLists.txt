@@ -69,6 +69,9 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
   set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)
+  # Real X key events into DOSBox 0.74 on Xvfb; exit 77 = Xvfb or xdotool missing.
+  add_test(NAME emu_realkeys COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/realkeys.js ${EMU_EXE} ${EMU_DATA})
+  set_tests_properties(emu_realkeys PROPERTIES TIMEOUT 60 LABELS emu SKIP_RETURN_CODE 77)
   # The release archive (cmake/dist.cmake), built first by the dist_zip fixture.
   if(TARGET dist)
     add_test(NAME dist_zip COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dist)

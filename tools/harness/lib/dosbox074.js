@@ -1,28 +1,32 @@
-// dosbox074.js -- the same run in Debian's DOSBox 0.74, headless (SDL dummy
-// drivers), a second emulator independent of DOSBox-X.  No keys: the program
-// must end by itself (e.g. /FRAMES:n); its output goes to a log on C:.
+// dosbox074.js -- the same run in Debian's DOSBox 0.74, a second emulator
+// independent of DOSBox-X; the program's output goes to a log on C:.  With
+// no key script it runs headless (SDL dummy drivers) and the program must
+// end by itself (e.g. /FRAMES:n); a key script runs it in a window on a
+// private Xvfb display and types real key events into it (xwindow.js).
 "use strict";
 const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { spawn } = require("child_process");
-const { makeBatch, parseConsole } = require("./batch");
+const { makeBatch, parseConsole, MARK_RUN } = require("./batch");
 const { driveFor } = require("./files");
+const { startXvfb, playX } = require("./xwindow");
 
 const LOG = "RUNLOG.TXT";
 
 function dosboxConf(dir, { cputype, cycles }) {
-  return `[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
+  // usescancodes=false: SDL's key symbols, not the X server's keycode table.
+  return "[sdl]\nusescancodes=false\n" + `[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
     "[mixer]\nnosound=true\n[speaker]\npcspeaker=false\n" +
     `[autoexec]\nmount c "${dir}"\nc:\ncall RUN.BAT\nexit\n`;
 }
 
 async function runDosbox074(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000",
-    timeoutMs = 60000, readFiles = [], keepDir = false } = opts;
-  if (opts.keys && opts.keys.length) throw new Error("DOSBox 0.74 runs take no key script");
+    keys = [], timeoutMs = 60000, readFiles = [], keepDir = false } = opts;
   const t0 = Date.now();
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "raycastr-"));
+  const x = keys.length ? await startXvfb() : null;
   try {
     for (const f of driveFor(opts)) {
       fs.mkdirSync(path.dirname(path.join(dir, f.path)), { recursive: true });
@@ -31,21 +35,28 @@ async function runDosbox074(opts) {
     const program = path.basename(exe).toUpperCase();
     fs.writeFileSync(path.join(dir, "RUN.BAT"), makeBatch({ program, args, logFile: LOG }));
     fs.writeFileSync(path.join(dir, "dosbox.conf"), dosboxConf(dir, { cputype, cycles }));
-    const log = await spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, () => readLog(dir));
+    const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, () => readLog(dir), x && x.display);
+    const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN).catch((e) => { run.kill(); throw e; });
+    const [log] = await Promise.all([run.done, played]);
     const raw = readLog(dir);
     const result = { emulator: "dosbox074", ...parseConsole(raw), raw, dosboxLog: log, shots: [], files: {} };
     for (const name of readFiles) result.files[name] = readCaseless(dir, name);
     result.wallMs = Date.now() - t0;
     return result;
   } finally {
+    if (x) x.stop();
     if (!keepDir) fs.rmSync(dir, { recursive: true, force: true });
   }
 }
 
-function spawnDosbox(conf, timeoutMs, seenSoFar) {
-  return new Promise((resolve, reject) => {
-    const env = { ...process.env, SDL_VIDEODRIVER: "dummy", SDL_AUDIODRIVER: "dummy" };
-    const child = spawn("dosbox", ["-conf", conf, "-exit"], { env, stdio: ["ignore", "pipe", "pipe"] });
+// {done: promise of DOSBox's own output, kill}; display: an X display to
+// open the window on, or none for headless.
+function spawnDosbox(conf, timeoutMs, seenSoFar, display) {
+  const env = { ...process.env, SDL_AUDIODRIVER: "dummy" };
+  if (display) { env.DISPLAY = display; delete env.SDL_VIDEODRIVER; } else env.SDL_VIDEODRIVER = "dummy";
+  let child;
+  const done = new Promise((resolve, reject) => {
+    child = spawn("dosbox", ["-conf", conf, "-exit"], { env, stdio: ["ignore", "pipe", "pipe"] });
     let log = "";
     child.stdout.on("data", (d) => (log += d));
     child.stderr.on("data", (d) => (log += d));
@@ -56,6 +67,7 @@ function spawnDosbox(conf, timeoutMs, seenSoFar) {
     child.on("error", (e) => { clearTimeout(timer); reject(e); });
     child.on("exit", () => { clearTimeout(timer); resolve(log); });
   });
+  return { done, kill: () => child.kill("SIGKILL") };
 }
 
 function readLog(dir) {
