@@ -9,12 +9,13 @@ const MARK_END = "@@END@@";
 const EL_RE = /@@EL=(\d+)@@/;
 
 // logFile: append everything to that file instead of the console (DOSBox 0.74
-// has no console the harness can read).
-function makeBatch({ program, args = "", logFile = null }) {
+// has no console the harness can read).  then: command lines run after the
+// errorlevel is recorded and before the end marker (their output is in raw).
+function makeBatch({ program, args = "", logFile = null, then = [] }) {
   const to = logFile ? ` >> ${logFile}` : "";
   const lines = ["@echo off", `echo ${MARK_RUN}${to}`, "set EL=0", `${program} ${args}${to}`];
   for (let n = 1; n < 256; n++) lines.push(`if errorlevel ${n} set EL=${n}`);
-  lines.push(`echo @@EL=%EL%@@${to}`, `echo ${MARK_END}${to}`);
+  lines.push(`echo @@EL=%EL%@@${to}`, ...then, `echo ${MARK_END}${to}`);
   return lines.join("\r\n") + "\r\n";
 }
 

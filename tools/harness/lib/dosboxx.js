@@ -20,22 +20,22 @@ function loadEmulators() {
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-function dosboxConf({ cputype, cycles }) {
-  return `[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
+function dosboxConf({ cputype, cycles, machine }) {
+  return `[dosbox]\nmachine=${machine}\n[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
     "[autoexec]\nmount c .\nc:\nRUN.BAT\n";
 }
 
 async function runDosboxX(opts) {
-  const { exe, args = "", cputype = "386", cycles = "fixed 3000",
-    keys = [], timeoutMs = 60000, readFiles = [], finalShot = false } = opts;
+  const { exe, args = "", cputype = "386", cycles = "fixed 3000", machine = "svga_s3",
+    keys = [], timeoutMs = 60000, readFiles = [], finalShot = false, then = [] } = opts;
   checkScript(keys);
   const t0 = Date.now();
   const program = path.basename(exe).toUpperCase();
   const files = driveFor(opts);
-  files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args })) });
+  files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args, then })) });
   const ci = await loadEmulators().dosboxXNode([
     ...files.map((f) => ({ path: f.path, contents: new Uint8Array(f.contents) })),
-    { dosboxConf: dosboxConf({ cputype, cycles }), jsdosConf: { version: "8.4.2" } },
+    { dosboxConf: dosboxConf({ cputype, cycles, machine }), jsdosConf: { version: "8.4.2" } },
   ]);
   const run = new Session(ci, opts.onOutput);
   try {

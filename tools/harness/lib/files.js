@@ -19,9 +19,13 @@ function dirFiles(dir) {
   return files;
 }
 
-// opts.drive (a directory) or else opts.exe + opts.data.
-function driveFor({ drive, exe, data }) {
-  return drive ? dirFiles(drive) : driveFiles(exe, data);
+// opts.drive (a directory) or else opts.exe + opts.data; then opts.files
+// ([{path, contents}], e.g. malformed inputs) on top, replacing same paths.
+function driveFor({ drive, exe, data, files: extra = [] }) {
+  const files = drive ? dirFiles(drive) : driveFiles(exe, data);
+  const key = (p) => p.toUpperCase();
+  const replaced = new Set(extra.map((f) => key(f.path)));
+  return [...files.filter((f) => !replaced.has(key(f.path))), ...extra];
 }
 
 function walk(dir, prefix, files) {

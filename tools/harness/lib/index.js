@@ -2,7 +2,9 @@
 //   opts: exe, data (or drive: a directory that becomes C: as it is, exe
 //         then only names the program), args, emulator ("dosbox-x" | "dosbox074"), cputype,
 //         cycles, keys (script, see keys.js), timeoutMs, readFiles,
-//         finalShot, onOutput
+//         finalShot, onOutput, files ([{path, contents}] added to C:);
+//         DOSBox-X only: machine ([dosbox] machine=, default svga_s3), then
+//         (command lines run after the program, see batch.js)
 //   result: lines (the program's console lines), errorlevel, shellContinued,
 //           raw, files {name: Buffer}, shots [{name, width, height, data}],
 //           frameSizes (DOSBox-X), wallMs
