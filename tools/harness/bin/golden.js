@@ -12,6 +12,7 @@ const path = require("path");
 const { execFileSync } = require("child_process");
 const { parseArgs } = require("util");
 const harness = require("../lib");
+const { writeDiffPage } = require("../lib/diffpage");
 
 const ROOT = path.resolve(__dirname, "../../..");
 const GOLDEN = path.join(ROOT, "tests/golden");
@@ -39,31 +40,10 @@ async function renderDos(o, p) {
   return { pcx: r.files["S.PCX"], txt: r.files["S.TXT"] };
 }
 
-// Differing pixels in red over a dimmed expected frame.
-function diffPng(a, b) {
-  const data = new Uint8Array(a.data.length);
-  let n = 0;
-  for (let i = 0; i < a.indices.length; i++) {
-    const same = a.indices[i] === b.indices[i];
-    n += !same;
-    for (let c = 0; c < 3; c++) data[i * 4 + c] = same ? a.data[i * 4 + c] >> 2 : c === 0 ? 255 : 0;
-    data[i * 4 + 3] = 255;
-  }
-  return { png: harness.encodePng({ width: a.width, height: a.height, data }), pixels: n };
-}
-
+// The diff page compares palette indices: two indices of one colour still differ.
 function report(outDir, name, expected, actual) {
-  fs.mkdirSync(outDir, { recursive: true });
   const e = harness.decodePcx(expected), a = harness.decodePcx(actual);
-  const d = e.width === a.width && e.height === a.height ? diffPng(e, a) : { png: null, pixels: "all" };
-  fs.writeFileSync(path.join(outDir, `${name}.expected.png`), harness.encodePng(e));
-  fs.writeFileSync(path.join(outDir, `${name}.actual.png`), harness.encodePng(a));
-  if (d.png) fs.writeFileSync(path.join(outDir, `${name}.diff.png`), d.png);
-  const page = path.join(outDir, `${name}.html`);
-  fs.writeFileSync(page, `<!doctype html><title>${name}</title><h1>${name}: ${d.pixels} pixels differ</h1>
-<table><tr><th>expected<th>actual<th>difference</tr><tr>${["expected", "actual", "diff"]
-    .map((k) => `<td><img width=640 src="${name}.${k}.png">`).join("")}</tr></table>`);
-  return page;
+  return writeDiffPage(outDir, name, e, a, { same: (i) => e.indices[i] === a.indices[i] }).page;
 }
 
 function compare(o, p, got) {

@@ -1,0 +1,41 @@
+// screenshot.js -- DOSBox-X's RGB screen equals the committed host render:
+// RAYCASTR started with no arguments shows DEMO.SCN from its start, the POV
+// of tests/golden/demo_start.pcx; the screenshot after the first frames
+// must be that frame doubled to 640x400 in the DAC's colours (screen.js),
+// pixel for pixel.  Only the face box is left out: it animates with the
+// timer (a new frame every 9 ticks) while /SHOT always draws the first.
+// A mismatch writes expected/actual/diff PNGs and a page under OUT_DIR.
+//   node screenshot.js RAYCASTR.EXE DATA_DIR OUT_DIR
+"use strict";
+const fs = require("fs");
+const path = require("path");
+const { harness, paths, test } = require("./common");
+const { screenOf, inBox } = require("../../tools/harness/lib/screen");
+const { writeDiffPage, diffImage } = require("../../tools/harness/lib/diffpage");
+
+const ROOT = path.join(__dirname, "../..");
+const GOLDEN = path.join(ROOT, "tests/golden/demo_start.pcx");
+
+// FACE_X, FACE_Y, FACE_W, FACE_H from the program's own src/config.h.
+function faceBox() {
+  const src = fs.readFileSync(path.join(ROOT, "src/config.h"), "utf8");
+  const get = (n) => Number(new RegExp(`\\b${n} = (\\d+)`).exec(src)[1]);
+  return { x: get("FACE_X"), y: get("FACE_Y"), w: get("FACE_W"), h: get("FACE_H") };
+}
+
+test("screenshot", async (check) => {
+  const out = process.argv[4] ?? path.join(ROOT, "build/screen-diff");
+  const r = await harness.run({
+    ...paths(), cycles: "fixed 20000", timeoutMs: 60000,
+    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { shot: "start" }, { hold: "ESC", ms: 150 }],
+  });
+  const want = screenOf(harness.decodePcx(fs.readFileSync(GOLDEN)));
+  const got = r.shots[0];
+  check(got.width === want.width && got.height === want.height, `screen ${got.width}x${got.height} = ${want.width}x${want.height}`);
+  if (got.width !== want.width || got.height !== want.height) return;
+  const ignored = inBox(want.width, 2, faceBox());
+  const { pixels } = diffImage(want, got, undefined, ignored);
+  const where = pixels ? `; see ${writeDiffPage(out, "demo_start", want, got, { ignored }).page}` : "";
+  check(pixels === 0, `screen equals demo_start.pcx doubled, face box aside: ${pixels} pixels differ${where}`);
+  check(r.errorlevel === 0, `errorlevel ${r.errorlevel} = 0`);
+});
