@@ -23,6 +23,7 @@ set(CORE_SOURCES
     src/selftest.cpp
     src/move.cpp
     src/options.cpp
+    src/replay.cpp
     src/engine.cpp
     src/game.cpp)
 

@@ -40,13 +40,15 @@ static void draw_column(const Column &c, int i, const HeightTables *h, const u8 
     active_routines->draw_slice(screen + top * VIEW_W + i, tex, rows, offset, step);
 }
 
-void draw_frame(const View *v, const HeightTables *h, const u8 AUX *textures,
-                u8 FRAME *screen, u8 ceiling, u8 floor)
+void draw_fill(const View *v, const HeightTables *h, u8 FRAME *screen, u8 ceiling, u8 floor)
 {
     i32 hmin = h->height[v->farthest];                    // the seed's test:
-    if (hmin < VIEW_H) {                                  // walls cover the view?
-        i32 top = (VIEW_H - hmin) >> 1;
-        active_routines->fill_floor_ceiling(screen, top, top + hmin, ceiling, floor);
-    }
+    if (hmin >= VIEW_H) return;                           // walls cover the view
+    i32 top = (VIEW_H - hmin) >> 1;
+    active_routines->fill_floor_ceiling(screen, top, top + hmin, ceiling, floor);
+}
+
+void draw_walls(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen)
+{
     for (int i = 0; i < VIEW_W; ++i) draw_column(v->col[i], i, h, textures, screen);
 }

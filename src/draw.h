@@ -15,5 +15,7 @@ void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, 
 // Ceiling rows [0, top) and floor rows [bottom, VIEW_H), whole width.
 void fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
 
-void draw_frame(const View *v, const HeightTables *h, const u8 AUX *textures,
-                u8 FRAME *screen, u8 ceiling, u8 floor);
+// DrawFrame in two parts: the floor/ceiling fill (skipped when the farthest
+// wall's slice covers the view), then every column's slice.
+void draw_fill(const View *v, const HeightTables *h, u8 FRAME *screen, u8 ceiling, u8 floor);
+void draw_walls(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen);

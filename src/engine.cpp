@@ -100,24 +100,39 @@ void engine_free(Engine *e)
     plat::far_free(&e->trig);
 }
 
+// t = now - *since, *since = now: one stage's share of the clock.
+static u32 lap(u32 *since)
+{
+    u32 now = plat::clock(), t = now - *since;
+    *since = now;
+    return t;
+}
+
 void render_frame(Engine *e)
 {
+    u32 t = plat::clock();
     plat::bind_aux(e->trig);
     gen_view(&e->walls, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16, e->pov.y >> 16, e->pov.angle, &e->view);
+    e->times.cast += lap(&t);
     plat::bind_aux(e->textures);
     plat::bind_frame(e->frame);
-    draw_frame(&e->view, &e->heights, aux_ptr<u8>(e->textures), frame_ptr<u8>(e->frame),
-               e->scene.ceiling_color, e->scene.floor_color);
+    u8 FRAME *screen = frame_ptr<u8>(e->frame);
+    draw_fill(&e->view, &e->heights, screen, e->scene.ceiling_color, e->scene.floor_color);
+    e->times.fill += lap(&t);
+    draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    e->times.walls += lap(&t);
 }
 
 void present_frame(Engine *e)
 {
+    u32 t = plat::clock();
     Far video = plat::video_mem();
     plat::bind_aux(video);
     plat::bind_frame(e->frame);
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     present_view(frame, aux_ptr<u8>(video));
     if (e->scene.effects & FX_FACE) present_face(frame + FACE_OFFSET + e->face * FACE_BYTES, aux_ptr<u8>(video));
+    e->times.present += lap(&t);
 }
 
 void present_screen(Engine *e)

@@ -6,6 +6,11 @@
 #include "scene.h"
 #include "text.h"
 
+// Time spent in each stage, in plat::clock() units (1193182 Hz; 0 on the host).
+struct StageTimes {
+    u32 cast, fill, walls, present;
+};
+
 struct Engine {
     Scene scene;
     WallMaps walls;
@@ -15,6 +20,7 @@ struct Engine {
     u8 palette[768];            // 8-bit RGB as in the PCX files
     Far trig, textures, frame;  // far segments (see seg.h)
     int face = 0;               // face frame shown, 0..4
+    StageTimes times = {};      // accumulated by render_frame / present_frame
 };
 
 // Loads the scene and its textures and faces, builds the tables.  On error

@@ -5,6 +5,7 @@
 #include "keys.h"
 #include "options.h"
 #include "platform.h"
+#include "replay.h"
 #include "selftest.h"
 
 namespace {
@@ -68,49 +69,159 @@ u8 held_input()
                 (held(key::LEFT) ? IN_LEFT : 0) | (held(key::RIGHT) ? IN_RIGHT : 0));
 }
 
+// This frame's input from the keyboard and the timer.
+FrameInput live_input(u32 *last_tick)
+{
+    u32 now = plat::ticks(), dt = now - *last_tick;
+    *last_tick = now;
+    u8 presses = (u8)((plat::key_hit(key::PLUS) || plat::key_hit(key::KP_PLUS) ? PRESS_PLUS : 0) |
+                      (plat::key_hit(key::MINUS) || plat::key_hit(key::KP_MINUS) ? PRESS_MINUS : 0) |
+                      (plat::key_hit(key::F12) ? PRESS_SHOT : 0));
+    return FrameInput{held_input(), (u8)(dt > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : dt), presses};
+}
+
 // + and - change the wall height as in the seed, rebuilding the tables.
-void aspect_keys(Engine *e)
+void change_height(Engine *e, u8 presses)
 {
     i32 s = e->heights.height_scale;
-    if (plat::key_hit(key::PLUS) || plat::key_hit(key::KP_PLUS)) s += HEIGHT_SCALE_STEP;
-    if (plat::key_hit(key::MINUS) || plat::key_hit(key::KP_MINUS)) s -= HEIGHT_SCALE_STEP;
+    if (presses & PRESS_PLUS) s += HEIGHT_SCALE_STEP;
+    if (presses & PRESS_MINUS) s -= HEIGHT_SCALE_STEP;
     s = s < HEIGHT_SCALE_MIN ? HEIGHT_SCALE_MIN : (s > HEIGHT_SCALE_MAX ? HEIGHT_SCALE_MAX : s);
     if (s != e->heights.height_scale) build_heights(&e->heights, s);
 }
 
-void move(Engine *e, u8 input, u32 ticks)
+void move(Engine *e, const FrameInput &in)
 {
     plat::bind_aux(e->trig);
+    u32 ticks = in.ticks > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : in.ticks;
     for (u32 i = 0; i < ticks; ++i)
-        move_tick(&e->pov, input, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
+        move_tick(&e->pov, in.held, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
+}
+
+// name = prefix + n in `digits` digits + ".PCX"
+void numbered(char *name, const char *prefix, u32 n, int digits)
+{
+    usize p = str_len(prefix);
+    for (usize i = 0; i < p; ++i) name[i] = prefix[i];
+    for (int d = digits - 1; d >= 0; --d, n /= 10) name[p + d] = (char)('0' + n % 10);
+    const char ext[] = ".PCX";
+    for (usize i = 0; i <= 4; ++i) name[p + digits + i] = ext[i];
+}
+
+void save_or_quit(Engine *e, const char *name)
+{
+    const char *why = save_screen_pcx(e, name);
+    if (why) quit(Text().str("RAYCASTR: ").str(name).str(": ").str(why), 4);
+}
+
+// F12: the screen as the next free RAYSHnnn.PCX, as DOS games did.
+void screenshot(Engine *e)
+{
+    char name[16];
+    for (u32 n = 0; n < 1000; ++n) {
+        numbered(name, "RAYSH", n, 3);
+        i32 h = plat::file_open(name);
+        if (h < 0) return save_or_quit(e, name);
+        plat::file_close(h);
+    }
 }
 
 struct Stats { u32 memory_kb, frames, ticks; };
 
-Stats event_loop(Engine *e, i32 max_frames)
+// Where the frames' input comes from, and where it is written.
+struct Session {
+    explicit Session(const Options &opts) : o(opts) {}
+    const Options &o;
+    Player player;
+    Recorder recorder;
+    Writer log;
+    u32 last_tick = 0, game_ticks = 0;
+
+    void open(Engine *e)
+    {
+        Text t;
+        if (o.play) {
+            i32 hs;
+            const char *why = player.open(o.play, &e->pov, &hs);
+            if (!why && cell_at(e->scene.cells, e->pov.x >> 16, e->pov.y >> 16)) why = "starts inside a wall";
+            if (why) quit(t.str("RAYCASTR: ").str(o.play).str(": ").str(why), 2);
+            build_heights(&e->heights, hs);
+        }
+        if (o.record && recorder.create(o.record, e->pov, e->heights.height_scale) < 0)
+            quit(t.str("RAYCASTR: ").str(o.record).str(": cannot be created"), 4);
+        if (o.log && log.create(o.log) < 0) quit(t.str("RAYCASTR: ").str(o.log).str(": cannot be created"), 4);
+        last_tick = plat::ticks();
+    }
+
+    bool next(u32 frame, FrameInput *in)
+    {
+        if (o.bench) return bench_input(frame, in);
+        if (o.play) return player.next(in);
+        *in = live_input(&last_tick);
+        if (o.record) recorder.put(*in);
+        return true;
+    }
+
+    void logged(u32 frame, const Pov &p)
+    {
+        if (!o.log) return;
+        Text t;
+        t.num(frame).chr(' ').num(p.x >> 16).chr(' ').num(p.y >> 16).chr(' ').fixed((i64)p.angle * 100 / DEG, 2).nl();
+        for (usize i = 0; i < t.size(); ++i) log.put((u8)t.c_str()[i]);
+    }
+
+    void close()
+    {
+        Text t;
+        if (o.record && !recorder.close()) quit(t.str("RAYCASTR: ").str(o.record).str(": write failed"), 4);
+        if (o.log && !log.close()) quit(t.str("RAYCASTR: ").str(o.log).str(": write failed"), 4);
+    }
+};
+
+// The seed's EventLoop: input, movement, one frame, until ESC (or the end
+// of the recording, the benchmark path, or /FRAMES).
+Stats event_loop(Engine *e, Session *s)
 {
     plat::input_open();
     plat::timer_open();
+    s->open(e);
     render_frame(e);
     present_screen(e);
-    Stats s{plat::free_kb(), 0, 0};
-    u32 start = plat::ticks(), last = start;
-    while (!plat::key_hit(key::ESC) && (i32)s.frames != max_frames) {
+    e->times = StageTimes{};
+    Stats st{plat::free_kb(), 0, 0};
+    u32 start = plat::ticks();
+    FrameInput in;
+    while (!plat::key_hit(key::ESC) && (i32)st.frames != s->o.frames && s->next(st.frames, &in)) {
         if (plat::break_requested()) quit(Text().str("RAYCASTR: stopped by Ctrl-Break"), 2);
-        u32 now = plat::ticks(), dt = now - last;
-        last = now;
-        move(e, held_input(), dt > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : dt);
-        aspect_keys(e);
-        e->face = (int)(now / FACE_TICKS % FACE_FRAMES);
+        move(e, in);
+        change_height(e, in.presses);
+        s->game_ticks += in.ticks;
+        e->face = (int)(s->game_ticks / FACE_TICKS % FACE_FRAMES);
         render_frame(e);
         present_frame(e);
-        ++s.frames;
+        ++st.frames;
+        if (in.presses & PRESS_SHOT) screenshot(e);
+        if (s->o.dump && st.frames % s->o.dump == 0) {
+            char name[16];
+            numbered(name, "D", st.frames, 7);
+            save_or_quit(e, name);
+        }
+        s->logged(st.frames, e->pov);
     }
-    s.ticks = plat::ticks() - start;
-    return s;
+    st.ticks = plat::ticks() - start;
+    s->close();
+    return st;
 }
 
-void report(const Stats &s, const Pov &p)
+// ms per frame with two decimals, and the share of the whole.
+void stage_line(const char *name, u32 t, u32 total, u32 frames)
+{
+    Text line;
+    line.str(name).fixed(frames ? (i64)t * 100000 / 1193182 / frames : 0, 2, 7).str(" ms/frame");
+    say(line.fixed(total ? (i64)t * 100 / total : 0, 0, 5).str("%\n"));
+}
+
+void report(const Stats &s, const Engine &e, bool stages)
 {
     Text t;
     say(t.str("Raycasting Performance\n----------------------\n"));
@@ -119,8 +230,15 @@ void report(const Stats &s, const Pov &p)
     t.clear(); say(t.str(" Ticks: ").num(s.ticks).nl());
     i64 fps100 = s.ticks ? (i64)s.frames * 1193182 * 100 / ((i64)s.ticks * 65536) : 0;  // 18.2065 Hz
     t.clear(); say(t.str("Frame rate: ").fixed(fps100, 2, 6).str(" f/s\n"));
-    t.clear(); t.str("Position: ").num(p.x >> 16).chr(' ').num(p.y >> 16).chr(' ');
-    say(t.fixed((i64)p.angle * 100 / DEG, 2).nl());
+    t.clear(); t.str("Position: ").num(e.pov.x >> 16).chr(' ').num(e.pov.y >> 16).chr(' ');
+    say(t.fixed((i64)e.pov.angle * 100 / DEG, 2).nl());
+    if (!stages) return;
+    const StageTimes &st = e.times;
+    u32 total = st.cast + st.fill + st.walls + st.present;
+    stage_line("   Cast:", st.cast, total, s.frames);
+    stage_line("   Fill:", st.fill, total, s.frames);
+    stage_line("  Walls:", st.walls, total, s.frames);
+    stage_line("Present:", st.present, total, s.frames);
 }
 }  // namespace
 
@@ -143,11 +261,12 @@ int game_main(int argc, const char **argv)
     if (o.selftest) return selftest(&engine);
     if (o.shot || o.view) return batch(&engine, o);
     start_video(&engine);
-    Stats s = event_loop(&engine, o.frames);
+    Session session(o);
+    Stats s = event_loop(&engine, &session);
     plat::input_close();
     plat::timer_close();
     plat::video_close();
     engine_free(&engine);
-    report(s, engine.pov);
+    report(s, engine, o.bench);
     return 0;
 }

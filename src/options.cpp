@@ -11,8 +11,14 @@ const char HELP_TEXT[] =
     "  /FRAMES:n       stop after n frames (as if ESC was pressed)\n"
     "  /C              draw with the C++ routines instead of the 386 assembly ones\n"
     "  /SELFTEST       compare the assembly routines with the C++ ones, then exit\n"
+    "  /BENCH          walk the benchmark path (no keys), then the report with stage times\n"
+    "  /RECORD:file    record the keys of every frame\n"
+    "  /PLAY:file      play a recording back (ESC stops it)\n"
+    "  /DUMP:n         with /PLAY or /BENCH: save every n-th frame as Dnnnnnn.PCX\n"
+    "  /LOG:file       write the position of every frame\n"
     "  /?              this list\n"
-    "Keys: arrows move and turn, + and - change the wall height, ESC quits.\n";
+    "Keys: arrows move and turn, + and - change the wall height, F12 saves the\n"
+    "screen as RAYSHnnn.PCX, ESC quits.\n";
 
 static bool pov(const char *s, Options *o)
 {
@@ -34,6 +40,11 @@ static bool file_arg(const char *s, const char **out)
     return true;
 }
 
+static bool count(const char *s, i32 *out, i32 min)
+{
+    return parse_int(s, out) && !*s && *out >= min;
+}
+
 static bool option(const char *a, Options *o)
 {
     if (equal_nocase(a, "/?")) return o->help = true;
@@ -42,16 +53,18 @@ static bool option(const char *a, Options *o)
     if (starts_nocase(a, "/POV:")) return pov(a + 5, o);
     if (starts_nocase(a, "/SHOT:")) return file_arg(a + 6, &o->shot);
     if (starts_nocase(a, "/VIEW:")) return file_arg(a + 6, &o->view);
-    if (starts_nocase(a, "/FRAMES:")) {
-        const char *s = a + 8;
-        return parse_int(s, &o->frames) && !*s && o->frames >= 0;
-    }
+    if (equal_nocase(a, "/BENCH")) return o->bench = true;
+    if (starts_nocase(a, "/RECORD:")) return file_arg(a + 8, &o->record);
+    if (starts_nocase(a, "/PLAY:")) return file_arg(a + 6, &o->play);
+    if (starts_nocase(a, "/LOG:")) return file_arg(a + 5, &o->log);
+    if (starts_nocase(a, "/FRAMES:")) return count(a + 8, &o->frames, 0);
+    if (starts_nocase(a, "/DUMP:")) return count(a + 6, &o->dump, 1);
     return false;
 }
 
 static bool known(const char *a)
 {
-    static const char *const names[] = {"/?", "/POV:", "/SHOT:", "/VIEW:", "/FRAMES:"};
+    static const char *const names[] = {"/POV:", "/SHOT:", "/VIEW:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:"};
     for (const char *n : names)
         if (starts_nocase(a, n)) return true;
     return false;
@@ -67,6 +80,14 @@ bool parse_options(int argc, const char **argv, Options *o, Text *err)
             err->str("RAYCASTR: ").str(what).str(" '").str(a).str("' (RAYCASTR /? lists the switches)");
             return false;
         }
+    }
+    if (o->dump && !o->play && !o->bench) {
+        err->str("RAYCASTR: /DUMP needs /PLAY or /BENCH");
+        return false;
+    }
+    if ((o->play != nullptr) + o->bench + (o->record != nullptr) > 1) {
+        err->str("RAYCASTR: /PLAY, /BENCH and /RECORD exclude each other");
+        return false;
     }
     return true;
 }

@@ -13,6 +13,11 @@ struct Options {
     bool help = false;                // /?
     bool cpp = false;                 // /C: the C++ routines, not the asm ones
     bool selftest = false;            // /SELFTEST: asm against C++, then exit
+    bool bench = false;               // /BENCH: the fixed path, then the report
+    const char *record = nullptr;     // /RECORD:file: input per frame
+    const char *play = nullptr;       // /PLAY:file: play a recording back
+    i32 dump = 0;                     // /DUMP:n: every n-th frame as Dnnnnn.PCX
+    const char *log = nullptr;        // /LOG:file: the POV of every frame
 };
 
 // Parses argv[1..]; on a bad switch returns false with the message in *err.
