@@ -72,6 +72,10 @@ if(NODE_EXECUTABLE)
   # Real X key events into DOSBox 0.74 on Xvfb; exit 77 = Xvfb or xdotool missing.
   add_test(NAME emu_realkeys COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/realkeys.js ${EMU_EXE} ${EMU_DATA})
   set_tests_properties(emu_realkeys PROPERTIES TIMEOUT 60 LABELS emu SKIP_RETURN_CODE 77)
+  # DOSBox-X's RGB screen against the host render of the start view.
+  add_test(NAME emu_screenshot COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/screenshot.js
+      ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/screen-diff)
+  set_tests_properties(emu_screenshot PROPERTIES TIMEOUT 60 LABELS emu)
   # The release archive (cmake/dist.cmake), built first by the dist_zip fixture.
   if(TARGET dist)
     add_test(NAME dist_zip COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dist)
