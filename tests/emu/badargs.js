@@ -1,0 +1,42 @@
+// badargs.js -- bad command lines are refused with a one-line message naming
+// the argument, errorlevel 1, text mode kept and the shell going on.  Then
+// the BIOS keyboard: after a refused run and after a run that hooked int 9,
+// a key typed at a program reading int 16h arrives (int 9 was given back).
+"use strict";
+const { harness, paths, test } = require("./common");
+const { expectRefusal } = require("./refusal");
+
+const LONG = `DATA\\${"X".repeat(70)}.SCN`;
+const CASES = [
+  { arg: "/NOSUCH", why: /unknown switch/ },
+  { arg: "/POV:1x,96,0", why: /bad value in/ },
+  { arg: "/POV:96,96,east", why: /bad value in/ },
+  { arg: "/POV:96,96", why: /bad value in/ },
+  { arg: "/POV:5000,96,0", why: /bad value in/ },
+  { arg: "/FRAMES:12q", why: /bad value in/ },
+  { arg: "/POV:10,10,0", names: "/POV", why: /is inside a wall$/ },
+  { arg: LONG, why: /unexpected argument/ },
+  { arg: `/SHOT:${"Y".repeat(70)}.PCX`, why: /bad value in/ },
+];
+
+// KEY.COM: prints "KEY?", reads one key through int 16h, prints "GOT:" and it.
+//   mov ah,9 / mov dx,prompt / int 21h / xor ah,ah / int 16h / mov [got+4],al
+//   mov ah,9 / mov dx,got / int 21h / mov ax,4C00h / int 21h
+//   prompt db "KEY?",13,10,"$" / got db "GOT:?",13,10,"$"
+const KEY_COM = Buffer.from("b409ba1a01cd2130e4cd16a22501b409ba2101cd21b8004ccd21" +
+  "4b45593f0d0a24474f543a3f0d0a24", "hex");
+
+async function keyAfter(check, label, args, level) {
+  const r = await harness.run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000,
+    files: [{ path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
+    keys: [{ waitFor: "KEY?" }, { hold: "K", ms: 100 }] });
+  check(r.errorlevel === level, `${label}: errorlevel ${r.errorlevel} = ${level}`);
+  check(harness.cleanText(r.raw).includes("GOT:k"), `${label}: a key typed afterwards reached int 16h`);
+}
+
+test("badargs", async (check) => {
+  for (const c of CASES)
+    await expectRefusal(check, { label: c.arg.slice(0, 20), args: c.arg, names: c.names ?? c.arg, why: c.why, level: 1 });
+  await keyAfter(check, "after a refused scene", "DATA\\NOSUCH.SCN", 2);
+  await keyAfter(check, "after /FRAMES:5 (int 9 hooked)", "DATA\\FIG1.SCN /FRAMES:5", 0);
+});
