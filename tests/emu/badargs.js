@@ -1,7 +1,9 @@
 // badargs.js -- bad command lines are refused with a one-line message naming
 // the argument, errorlevel 1, text mode kept and the shell going on.  Then
-// the BIOS keyboard: after a refused run and after a run that hooked int 9,
-// a key typed at a program reading int 16h arrives (int 9 was given back).
+// the BIOS keyboard: after a refused run, after a run that hooked int 9 and
+// after an error once mode 13h is set and int 8/9 are hooked (/PLAY of a
+// missing file), a key typed at a program reading int 16h arrives (int 9 was
+// given back) and the screen is in text mode again.
 "use strict";
 const { harness, paths, test } = require("./common");
 const { expectRefusal } = require("./refusal");
@@ -27,11 +29,14 @@ const KEY_COM = Buffer.from("b409ba1a01cd2130e4cd16a22501b409ba2101cd21b8004ccd2
   "4b45593f0d0a24474f543a3f0d0a24", "hex");
 
 async function keyAfter(check, label, args, level) {
-  const r = await harness.run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000,
+  const r = await harness.run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true,
     files: [{ path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
     keys: [{ waitFor: "KEY?" }, { hold: "K", ms: 100 }] });
+  const shot = r.shots.at(-1);
   check(r.errorlevel === level, `${label}: errorlevel ${r.errorlevel} = ${level}`);
   check(harness.cleanText(r.raw).includes("GOT:k"), `${label}: a key typed afterwards reached int 16h`);
+  check(shot.width === 720, `${label}: text mode at the end (${shot.width}x${shot.height})`);
+  return r;
 }
 
 test("badargs", async (check) => {
@@ -39,4 +44,9 @@ test("badargs", async (check) => {
     await expectRefusal(check, { label: c.arg.slice(0, 20), args: c.arg, names: c.names ?? c.arg, why: c.why, level: 1 });
   await keyAfter(check, "after a refused scene", "DATA\\NOSUCH.SCN", 2);
   await keyAfter(check, "after /FRAMES:5 (int 9 hooked)", "DATA\\FIG1.SCN /FRAMES:5", 0);
+  // The recording is opened after mode 13h, int 8 and int 9 (too briefly
+  // for DOSBox-X to draw a frame of mode 13h).
+  const r = await keyAfter(check, "after /PLAY:NOSUCH.RPL", "DATA\\FIG1.SCN /PLAY:NOSUCH.RPL", 2);
+  check(r.lines.length === 1 && /^RAYCASTR: NOSUCH\.RPL: file not found$/.test(r.lines[0]),
+    `missing recording: one line ${JSON.stringify(r.lines)}`);
 });
