@@ -24,13 +24,16 @@ ARG_T         equ 16+8                      ; const TrigTables AUX *t
 ARG_X         equ 16+12                     ; i32 x
 ARG_Y         equ 16+16                     ; i32 y
 ARG_ANGLE     equ 16+20                     ; i32 angle
-ARG_OUT       equ 16+24                     ; AxisHit *out {u8 face; i32 along; i32 cross}
+ARG_REACH     equ 16+24                     ; i32 reach
+ARG_OUT       equ 16+28                     ; AxisHit *out {u8 face; i32 along; i32 cross}
+MAX_LINES     equ MAP_CELLS+1               ; boundaries a line crosses
 
 section .text
 
 ; On entry: edi = along (first boundary), ecx = the POV on the stepping
 ; axis, ax = angle, bp = dk * boundary stride.  Leaves esi = cross at the
-; first boundary (%2 = its POV coordinate) and edx = step (%1 = table).
+; first boundary (%2 = its POV coordinate), edx = step (%1 = table) and
+; cx = n, the boundaries within reach (boundaries_within in cast.cpp).
 %macro FIRST_STEP 2
         mov     bx,[esp+ARG_T]              ; ebx = step = t->table[angle]
         shl     ax,2
@@ -40,7 +43,17 @@ section .text
         sub     eax,ecx
         jns     short %%abs
         neg     eax
-%%abs:  imul    ebx                     ; edx:eax = |along - pov| * step
+%%abs:  mov     ecx,[esp+ARG_REACH]     ; n = reach < first ? 0
+        sub     ecx,eax                 ;   : (reach - first) / 64 + 1
+        jge     short %%some
+        xor     ecx,ecx
+        jmp     short %%mul
+%%some: shr     ecx,6
+        inc     ecx
+        cmp     ecx,MAX_LINES           ; at most 65
+        jbe     short %%mul
+        mov     cx,MAX_LINES
+%%mul:  imul    ebx                     ; edx:eax = |along - pov| * step
         shrd    eax,edx,6               ; eax = (i32)(that >> 6)
         mov     esi,[esp+%2]            ; cross = (pov' << 16) + eax
         shl     esi,16
@@ -67,7 +80,7 @@ section .text
 %endmacro
 
 ; extern "C" void asm_ray_xz(const WallMaps *w, const TrigTables AUX *t,
-;                            i32 x, i32 y, i32 angle, AxisHit *out)
+;                            i32 x, i32 y, i32 angle, i32 reach, AxisHit *out)
 asm_ray_xz:
         push    ebp
         push    ebx
@@ -92,32 +105,34 @@ asm_ray_xz:
 @@dir:  FIRST_STEP XSTEP_Y,ARG_Y
         sar     edi,6                   ; di = &w->xwall[k], k = along >> 6
         add     di,[esp+ARG_W]
+        jcxz    @@none                  ; no boundary within reach
         jmp     short @@test
 ; register map of the walk (walk<MAP_CELLS, 1>):
 ;   esi = cross (16.16 y)    edx = step    ds:di = &xwall[k]    bp = dk
-;   bx = line offset (cross >> 22) * 64    al = face
-@@next: add     di,bp                   ; k += dk
+;   cx = boundaries left    bx = line offset (cross >> 22) * 64    al = face
+@@next: dec     cx                      ; --n == 0: nothing within reach
+        jz      short @@none
+        add     di,bp                   ; k += dk
         add     esi,edx                 ; cross += step
 @@test: mov     ebx,esi                 ; bx = cross >> 16
         shr     ebx,16
         cmp     bx,WORLD                ; (u32)cross >= WORLD << 16: left
-        jae     short @@left
+        jae     short @@none
         and     bx,(MAP_CELLS-1)*MAP_CELLS ; bx = (cross >> 22) * MAP_CELLS
         mov     al,[bx+di]              ; f = xwall[line + k]
         test    al,al                   ; f == 0: keep walking
         jz      short @@next
-        cmp     al,EDGE                 ; f == EDGE: face 0
+        cmp     al,EDGE                 ; f == EDGE: nothing
         jne     short @@hit
-@@left: xor     al,al                   ; f = 0
+@@none: xor     al,al                   ; {0, 0, 0}: f = 0, k = 0, cross = 0
+        xor     esi,esi
+        mov     di,[esp+ARG_W]
 @@hit:  mov     cx,di                   ; cx = k = di - w->xwall
         sub     cx,[esp+ARG_W]
         STORE   6
-@@none: xor     esi,esi                 ; {0, 0, 0}: k = 0, cross = 0
-        mov     di,[esp+ARG_W]
-        jmp     short @@left
 
 ; extern "C" void asm_ray_yz(const WallMaps *w, const TrigTables AUX *t,
-;                            i32 x, i32 y, i32 angle, AxisHit *out)
+;                            i32 x, i32 y, i32 angle, i32 reach, AxisHit *out)
 asm_ray_yz:
         push    ebp
         push    ebx
@@ -139,29 +154,31 @@ asm_ray_yz:
 @@dir:  FIRST_STEP YSTEP_X,ARG_X
         add     di,[esp+ARG_W]              ; di = &w->ywall[k * 64] = along
         add     di,YWALL
+        jcxz    @@none                  ; no boundary within reach
         jmp     short @@test
 ; register map of the walk (walk<1, MAP_CELLS>):
 ;   esi = cross (16.16 x)    edx = step    ds:di = &ywall[k * 64]
-;   bp = dk * 64    bx = column cross >> 22    al = face
-@@next: add     di,bp                   ; k += dk
+;   bp = dk * 64    cx = boundaries left    bx = column cross >> 22    al = face
+@@next: dec     cx                      ; --n == 0: nothing within reach
+        jz      short @@none
+        add     di,bp                   ; k += dk
         add     esi,edx                 ; cross += step
 @@test: mov     ebx,esi                 ; bx = cross >> 22
         shr     ebx,22
         cmp     bx,MAP_CELLS            ; (u32)cross >= WORLD << 16: left
-        jae     short @@left
+        jae     short @@none
         mov     al,[bx+di]              ; f = ywall[k * 64 + column]
         test    al,al                   ; f == 0: keep walking
         jz      short @@next
-        cmp     al,EDGE                 ; f == EDGE: face 0
+        cmp     al,EDGE                 ; f == EDGE: nothing
         jne     short @@hit
-@@left: xor     al,al                   ; f = 0
+@@none: xor     al,al                   ; {0, 0, 0}: f = 0, k = 0, cross = 0
+        xor     esi,esi
+        mov     di,[esp+ARG_W]
+        add     di,YWALL
 @@hit:  mov     cx,di                   ; cx = k * 64 = di - w->ywall = along
         sub     cx,[esp+ARG_W]
         sub     cx,YWALL
         STORE   0
-@@none: xor     esi,esi                 ; {0, 0, 0}: k = 0, cross = 0
-        mov     di,[esp+ARG_W]
-        add     di,YWALL
-        jmp     short @@left
 
 section .note.GNU-stack noalloc noexec nowrite progbits

@@ -19,23 +19,38 @@ bool faces_east(i32 a) { return a < ANGLE_90 || a > ANGLE_270; }
 bool faces_south(i32 a) { return a > 0 && a < ANGLE_180; }
 i32 abs32(i32 v) { return v < 0 ? -v : v; }
 
-// Walks one boundary map from boundary k (dk = +-1 per step); cross is the
-// 16.16 coordinate on the other axis, advancing by step.  The map offset is
-// line * LINE_STRIDE + k * BOUNDARY_STRIDE, line = cross / 64 units.
-template <int LINE_STRIDE, int BOUNDARY_STRIDE>
-u8 walk(const u8 *map, i32 &k, fix16_16 &cross, fix16_16 step, i32 dk)
+// How many boundaries, the first `first` units away and then every 64, lie
+// within `reach` units (a line crosses at most 65).
+i32 boundaries_within(i32 first, i32 reach)
 {
-    for (;;) {
+    if (reach < first) return 0;
+    i32 n = (reach - first) / CELL + 1;
+    return n > MAP_CELLS + 1 ? MAP_CELLS + 1 : n;
+}
+
+// Walks one boundary map over n boundaries from boundary k (dk = +-1 per
+// step); cross is the 16.16 coordinate on the other axis, advancing by
+// step.  The map offset is line * LINE_STRIDE + k * BOUNDARY_STRIDE, line =
+// cross / 64 units.  Returns the face found, 0 if none.
+template <int LINE_STRIDE, int BOUNDARY_STRIDE>
+u8 walk(const u8 *map, i32 &k, fix16_16 &cross, fix16_16 step, i32 dk, i32 n)
+{
+    for (; n > 0; --n) {
         if ((u32)cross >= CROSS_LIMIT) return 0;               // left the map
         u8 f = map[(cross >> 22) * LINE_STRIDE + k * BOUNDARY_STRIDE];
         if (f) return f == EDGE ? 0 : f;
         k += dk;
         cross += step;
     }
+    return 0;
 }
+
+// |along - pov| / |cos| (or / |sin|) in 16.16; below 2^31 for any hit inside
+// the map (the ray is at most the map's diagonal long).
+u32 ray_length(i32 along, i32 pov, fix16_16 reciprocal) { return (u32)abs32(along - pov) * (u32)reciprocal; }
 }  // namespace
 
-AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
+AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach)
 {
     if (angle == ANGLE_90 || angle == ANGLE_270) return AxisHit{0, 0, 0};
     bool east = faces_east(angle);
@@ -43,11 +58,11 @@ AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 ang
     fix16_16 step = t->xstep_y[angle];
     fix16_16 cross = (y << 16) + (fix16_16)(((i64)abs32(along - x) * step) >> 6);
     i32 k = along >> 6;
-    u8 f = walk<MAP_CELLS, 1>(w->xwall, k, cross, step, east ? 1 : -1);
-    return AxisHit{f, k << 6, cross};
+    u8 f = walk<MAP_CELLS, 1>(w->xwall, k, cross, step, east ? 1 : -1, boundaries_within(abs32(along - x), reach));
+    return f ? AxisHit{f, k << 6, cross} : AxisHit{0, 0, 0};
 }
 
-AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
+AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach)
 {
     if (angle == 0 || angle == ANGLE_180) return AxisHit{0, 0, 0};
     bool south = faces_south(angle);
@@ -55,28 +70,40 @@ AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 ang
     fix16_16 step = t->ystep_x[angle];
     fix16_16 cross = (x << 16) + (fix16_16)(((i64)abs32(along - y) * step) >> 6);
     i32 k = along >> 6;
-    u8 f = walk<1, MAP_CELLS>(w->ywall, k, cross, step, south ? 1 : -1);
-    return AxisHit{f, k << 6, cross};
+    u8 f = walk<1, MAP_CELLS>(w->ywall, k, cross, step, south ? 1 : -1, boundaries_within(abs32(along - y), reach));
+    return f ? AxisHit{f, k << 6, cross} : AxisHit{0, 0, 0};
 }
 
+// Both rays; the nearer wins, ties go to XZ.  The ray across the axis the
+// ray moves less along goes first (in a corridor it meets a side wall at
+// once); the other is then walked only as far as it could still win, so a
+// corridor's far end costs nothing.  The result equals walking both to the
+// end: a hit beyond that reach is longer than the first one.
 RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle)
 {
-    RayHit best{0, false, 0, 0x7FFFFFFF};
-    AxisHit hx = active_routines->ray_xz(w, t, x, y, angle);
-    if (hx.face) {
+    fix16_16 sec = t->sec_abs[angle], csc = t->csc_abs[angle];
+    AxisHit hx, hy;
+    u32 lx = 0xFFFFFFFF, ly = 0xFFFFFFFF;
+    if (csc && csc < sec) {                                     // steep: XZ first
+        hx = active_routines->ray_xz(w, t, x, y, angle, NO_REACH);
+        if (hx.face) lx = ray_length(hx.along, x, sec);
+        hy = active_routines->ray_yz(w, t, x, y, angle, !hx.face ? NO_REACH : lx ? (i32)((lx - 1) / (u32)csc) : 0);
+        if (hy.face) ly = ray_length(hy.along, y, csc);
+    } else {                                                    // shallow: YZ first
+        hy = active_routines->ray_yz(w, t, x, y, angle, NO_REACH);
+        if (hy.face) ly = ray_length(hy.along, y, csc);
+        hx = active_routines->ray_xz(w, t, x, y, angle, hy.face && sec ? (i32)(ly / (u32)sec) : NO_REACH);
+        if (hx.face) lx = ray_length(hx.along, x, sec);
+    }
+    if (hx.face && lx <= ly) {
         u8 col = (u8)((hx.cross >> 16) & (TEX - 1));
-        best = RayHit{hx.face, true, faces_east(angle) ? col : (u8)(TEX - 1 - col),
-                      (fix16_16)((i64)abs32(hx.along - x) * t->sec_abs[angle])};
+        return RayHit{hx.face, true, faces_east(angle) ? col : (u8)(TEX - 1 - col), (fix16_16)lx};
     }
-    AxisHit hy = active_routines->ray_yz(w, t, x, y, angle);
     if (hy.face) {
-        fix16_16 len = (fix16_16)((i64)abs32(hy.along - y) * t->csc_abs[angle]);
-        if (len < best.length) {
-            u8 col = (u8)((hy.cross >> 16) & (TEX - 1));
-            best = RayHit{hy.face, false, faces_south(angle) ? (u8)(TEX - 1 - col) : col, len};
-        }
+        u8 col = (u8)((hy.cross >> 16) & (TEX - 1));
+        return RayHit{hy.face, false, faces_south(angle) ? (u8)(TEX - 1 - col) : col, (fix16_16)ly};
     }
-    return best;
+    return RayHit{0, false, 0, 0x7FFFFFFF};
 }
 
 i32 corrected_distance(const TrigTables AUX *t, fix16_16 length, int column)

@@ -14,9 +14,12 @@ struct AxisHit {
 };
 
 // The XZ ray steps from x boundary to x boundary (walls of constant x), the
-// YZ ray from y boundary to y boundary.  (x, y) in world units.
-AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle);
-AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle);
+// YZ ray from y boundary to y boundary.  (x, y) in world units.  Only the
+// boundaries within `reach` units of the POV along the stepping axis are
+// looked at (NO_REACH: all).  Finding nothing gives {0, 0, 0}.
+constexpr i32 NO_REACH = 0x7FFFFFFF;
+AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach);
+AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach);
 
 // The nearer of the two rays, as the seed's GenView and HitTest use it.
 struct RayHit {

@@ -8,8 +8,8 @@
 #include "cast.h"
 
 struct Routines {
-    AxisHit (*ray_xz)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle);
-    AxisHit (*ray_yz)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle);
+    AxisHit (*ray_xz)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach);
+    AxisHit (*ray_yz)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach);
     void (*draw_slice)(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step);
     void (*fill_floor_ceiling)(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);

@@ -26,18 +26,27 @@ bool same(const AxisHit &a, const AxisHit &b)
     return a.face == b.face && a.along == b.along && a.cross == b.cross;
 }
 
-void ray_case(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
+void ray_case_reach(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, i32 reach,
+                    SelftestResult *r)
 {
     const TrigTables AUX *t = aux_ptr<TrigTables>(e->trig);
-    AxisHit rx = ref.ray_xz(&e->walls, t, x, y, a), tx = test.ray_xz(&e->walls, t, x, y, a);
-    AxisHit ry = ref.ray_yz(&e->walls, t, x, y, a), ty = test.ray_yz(&e->walls, t, x, y, a);
+    AxisHit rx = ref.ray_xz(&e->walls, t, x, y, a, reach), tx = test.ray_xz(&e->walls, t, x, y, a, reach);
+    AxisHit ry = ref.ray_yz(&e->walls, t, x, y, a, reach), ty = test.ray_yz(&e->walls, t, x, y, a, reach);
     ++r->rays;
     if (same(rx, tx) && same(ry, ty)) return;
     Text line;
-    line.str("ray ").num(x).chr(' ').num(y).chr(' ').num(a).chr(':');
+    line.str("ray ").num(x).chr(' ').num(y).chr(' ').num(a).str(" reach ").num(reach).chr(':');
     if (!same(rx, tx)) log_hit(log_hit(line.str(" xz"), " ref", rx), " test", tx);
     if (!same(ry, ty)) log_hit(log_hit(line.str(" yz"), " ref", ry), " test", ty);
     mismatch(r, line);
+}
+
+// Each case runs unlimited and with a reach that varies from case to case
+// (0..699 units), as cast_ray's second ray is.
+void ray_case(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
+{
+    ray_case_reach(e, ref, test, x, y, a, NO_REACH, r);
+    ray_case_reach(e, ref, test, x, y, a, (x + y + a) % 700, r);
 }
 
 void ray_angles(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, SelftestResult *r)

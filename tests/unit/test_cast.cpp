@@ -92,8 +92,8 @@ TEST(Cast, Figure1RoomMatchesExactIntersection) { sweep("FIG1.SCN", 1); }
 TEST(Cast, SeedSkipsAxisRaysThatCannotHit)
 {
     World w("FIG1.SCN");
-    for (int a : {ANGLE_90, ANGLE_270}) EXPECT_EQ(ray_xz(w.walls.get(), w.trig.get(), 96, 96, a).face, 0);
-    for (int a : {0, ANGLE_180}) EXPECT_EQ(ray_yz(w.walls.get(), w.trig.get(), 96, 96, a).face, 0);
+    for (int a : {ANGLE_90, ANGLE_270}) EXPECT_EQ(ray_xz(w.walls.get(), w.trig.get(), 96, 96, a, NO_REACH).face, 0);
+    for (int a : {0, ANGLE_180}) EXPECT_EQ(ray_yz(w.walls.get(), w.trig.get(), 96, 96, a, NO_REACH).face, 0);
 }
 
 TEST(Cast, PerpendicularDistanceHasNoFishEye)

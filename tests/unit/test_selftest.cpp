@@ -21,9 +21,9 @@ struct Loaded {
 };
 
 // Wrong only at 45 degrees from x = 544: one field of the xz ray.
-AxisHit bad_ray_xz(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a)
+AxisHit bad_ray_xz(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, i32 reach)
 {
-    AxisHit h = ray_xz(w, t, x, y, a);
+    AxisHit h = ray_xz(w, t, x, y, a, reach);
     if (a == 180 && x == 544) h.cross += 1;
     return h;
 }
@@ -50,7 +50,7 @@ TEST(Selftest, ReferenceAgainstItselfFindsNothing)
     EXPECT_GE(r.rays, 10000u);
     EXPECT_EQ(r.frames, 50u);
     EXPECT_EQ(r.mismatches, 0u);
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 16128 rays, 50 frames, 0 mismatches\n");
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 32256 rays, 50 frames, 0 mismatches\n");
 }
 
 TEST(Selftest, CatchesAWrongRay)
