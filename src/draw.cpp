@@ -2,19 +2,34 @@
 #include "draw.h"
 #include "routines.h"
 
+// Four rows a turn: the seed unrolls this loop too (its Figure 4).
 void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step)
 {
-    for (; rows > 0; --rows) {
-        *dst = texcol[offset >> 16];
-        dst += VIEW_W;
+    for (; rows >= 4; rows -= 4, dst += 4 * VIEW_W) {
+        dst[0] = texcol[offset >> 16];
+        offset += step;
+        dst[VIEW_W] = texcol[offset >> 16];
+        offset += step;
+        dst[2 * VIEW_W] = texcol[offset >> 16];
+        offset += step;
+        dst[3 * VIEW_W] = texcol[offset >> 16];
         offset += step;
     }
+    for (; rows > 0; --rows, dst += VIEW_W, offset += step) *dst = texcol[offset >> 16];
+}
+
+// Whole rows, four pixels a store (rows are 240 bytes: dword aligned).
+static void fill_rows(u8 FRAME *screen, i32 from, i32 to, u8 color)
+{
+    u32 FRAME *p = (u32 FRAME *)(screen + from * VIEW_W), *end = (u32 FRAME *)(screen + to * VIEW_W);
+    u32 c4 = color * 0x01010101u;
+    while (p < end) *p++ = c4;
 }
 
 void fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor)
 {
-    for (i32 i = 0; i < top * VIEW_W; ++i) screen[i] = ceiling;
-    for (i32 i = bottom * VIEW_W; i < VIEW_H * VIEW_W; ++i) screen[i] = floor;
+    fill_rows(screen, 0, top, ceiling);
+    fill_rows(screen, bottom, VIEW_H, floor);
 }
 
 // A slice of height h is centred on the view; one taller than the view is

@@ -3,10 +3,26 @@
 #include "palette.h"
 #include "routines.h"
 
+// Whole dwords, four a turn, then the 0..3 bytes left over (the face is 50
+// wide).
+static void copy_row(const u8 FRAME *src, u8 AUX *dst, i32 width)
+{
+    const u32 FRAME *s = (const u32 FRAME *)src;
+    u32 AUX *d = (u32 AUX *)dst;
+    i32 n = width >> 2;
+    for (; n >= 4; n -= 4, s += 4, d += 4) {
+        d[0] = s[0];
+        d[1] = s[1];
+        d[2] = s[2];
+        d[3] = s[3];
+    }
+    for (; n > 0; --n) *d++ = *s++;
+    for (i32 x = width & ~3; x < width; ++x) dst[x] = src[x];
+}
+
 void blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows)
 {
-    for (i32 r = 0; r < rows; ++r, src += src_stride, dst += SCREEN_W)
-        for (i32 x = 0; x < width; ++x) dst[x] = src[x];
+    for (i32 r = 0; r < rows; ++r, src += src_stride, dst += SCREEN_W) copy_row(src, dst, width);
 }
 
 void present_view(const u8 FRAME *screen, u8 AUX *video)
