@@ -1,97 +1,119 @@
-; cast.asm -- the 386 versions of ray_xz and ray_yz (src/cast.cpp),
-; bit-exact to the C++.  The wall maps are in DGROUP (DS), the trig tables
-; in FS (AUX).  The AxisHit goes out through a pointer (src/dos/asm_routines.cpp
-; wraps these to the C++ signature).
+; cast.asm -- the 386 version of gen_view (src/cast.cpp): all 240 columns
+; of cast_ray (both rays, the reach-limited second one, ties to XZ, texcol
+; reversal) and corrected_distance, bit-exact to the C++.  The wall maps and
+; the View are in DGROUP (DS), the trig tables in FS (AUX).
+;
+; Where it differs from the C++ in *how* (never in what):
+;  * the walk's cross-axis bounds test is hoisted out of the loop: before
+;    walking, the number of boundaries whose cross coordinate is still
+;    inside the map is computed with one DIV, and the walk count is the
+;    smaller of that and the reach count (the C++ tests every step; cross
+;    moves monotonically, so the first step outside ends both the same way);
+;  * the walk is 6 instructions a boundary: the step is done before the
+;    test (the start is biased one step back), SHLD takes the high word,
+;    OR tests the face and LOOPZ both counts and leaves on a face.
 BITS 16
 CPU 386
 
-global asm_ray_xz, asm_ray_yz
+global asm_gen_view
 
-ANGLE_90  equ 360                       ; engine units, 1/4 degree
+ANGLES    equ 1440                      ; engine units, 1/4 degree
+ANGLE_90  equ 360
 ANGLE_180 equ 720
 ANGLE_270 equ 1080
+HALF_FOV  equ 120                       ; 30 degrees
+VIEW_W    equ 240                       ; columns
 CELL      equ 64
+TEX       equ 64
 MAP_CELLS equ 64
-WORLD     equ 4096
 EDGE      equ 0FFh
-XSTEP_Y   equ 2*1440*4                  ; offsetof(TrigTables, xstep_y)
-YSTEP_X   equ 3*1440*4                  ; offsetof(TrigTables, ystep_x)
+CROSS_LIMIT equ 4096 << 16              ; (u32)cross must stay below
+MAX_LINES equ MAP_CELLS+1               ; boundaries a line crosses
+NO_REACH  equ 7FFFFFFFh
+MIN_DISTANCE equ 10
+MAX_DISTANCE equ 2048
+; offsetof(TrigTables, ...), 1440 i32 per table
+XSTEP_Y   equ 2*ANGLES*4
+YSTEP_X   equ 3*ANGLES*4
+SEC_ABS   equ 4*ANGLES*4
+CSC_ABS   equ 5*ANGLES*4
+VIEW_COS  equ 6*ANGLES*4
 YWALL     equ MAP_CELLS*(MAP_CELLS+1)   ; offsetof(WallMaps, ywall)
+COL_SIZE  equ 6                         ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle}
+FARTHEST  equ VIEW_W*COL_SIZE           ; offsetof(View, farthest)
 
-; Arguments after the four saved registers:
-ARG_W         equ 16+4                      ; const WallMaps *w
-ARG_T         equ 16+8                      ; const TrigTables AUX *t
-ARG_X         equ 16+12                     ; i32 x
-ARG_Y         equ 16+16                     ; i32 y
-ARG_ANGLE     equ 16+20                     ; i32 angle
-ARG_REACH     equ 16+24                     ; i32 reach
-ARG_OUT       equ 16+28                     ; AxisHit *out {u8 face; i32 along; i32 cross}
-MAX_LINES     equ MAP_CELLS+1               ; boundaries a line crosses
+section .bss                            ; dwords first: aligned
+px:     resd 1                          ; x
+py:     resd 1                          ; y
+reach:  resd 1                          ; the ray's reach (NO_REACH: all)
+sec:    resd 1                          ; t->sec_abs[a]
+csc:    resd 1                          ; t->csc_abs[a]
+hxc:    resd 1                          ; hx.cross
+hyc:    resd 1                          ; hy.cross
+lx:     resd 1                          ; XZ length (0xFFFFFFFF: none)
+ly:     resd 1                          ; YZ length (0xFFFFFFFF: none)
+far_:   resd 1                          ; farthest so far
+wptr:   resw 1                          ; const WallMaps *w
+tptr:   resw 1                          ; const TrigTables AUX *t
+tidx:   resw 1                          ; t + a * 4: this column's table index
+cptr:   resw 1                          ; &v->col[i]
+ccos:   resw 1                          ; &t->view_cos[i]
+ang:    resw 1                          ; a, the column's angle
+hxf:    resb 1                          ; hx.face
+hyf:    resb 1                          ; hy.face
 
 section .text
 
-; On entry: edi = along (first boundary), ecx = the POV on the stepping
-; axis, ax = angle, bp = dk * boundary stride.  Leaves esi = cross at the
-; first boundary (%2 = its POV coordinate), edx = step (%1 = table) and
-; cx = n, the boundaries within reach (boundaries_within in cast.cpp).
-%macro FIRST_STEP 2
-        mov     bx,[esp+ARG_T]              ; ebx = step = t->table[angle]
-        shl     ax,2
-        add     bx,ax
-        mov     ebx,[fs:bx+%1]
-        mov     eax,edi                 ; eax = |along - pov|
-        sub     eax,ecx
-        jns     short %%abs
-        neg     eax
-%%abs:  mov     ecx,[esp+ARG_REACH]     ; n = reach < first ? 0
-        sub     ecx,eax                 ;   : (reach - first) / 64 + 1
-        jge     short %%some
-        xor     ecx,ecx
-        jmp     short %%mul
-%%some: shr     ecx,6
-        inc     ecx
-        cmp     ecx,MAX_LINES           ; at most 65
-        jbe     short %%mul
+; Hoisted bounds test and walk count.  On entry: esi = cross at the first
+; boundary, ebx = step, ecx = n (boundaries within reach, >= 1).  Leaves
+; ecx = min(n, boundaries with cross inside the map, MAX_LINES), 0 if the
+; first is outside; clobbers eax, edx.  Jumps to %1 when ecx would be 0.
+%macro INSIDE 1
+        cmp     esi,CROSS_LIMIT         ; (u32)cross >= WORLD << 16: left at once
+        jae     %1
+        test    ebx,ebx                 ; step == 0: never leaves
+        jz      short %%cap
+        jl      short %%back
+        mov     eax,CROSS_LIMIT-1       ; m = (LIMIT - 1 - cross) / step + 1
+        sub     eax,esi
+        xor     edx,edx
+        div     ebx
+        jmp     short %%min
+%%back: neg     ebx                     ; m = cross / -step + 1
+        mov     eax,esi
+        xor     edx,edx
+        div     ebx
+        neg     ebx                     ; (step back as it was)
+%%min:  inc     eax                     ; eax = m
+        cmp     ecx,eax                 ; n = min(n, m)
+        jbe     short %%cap
+        mov     ecx,eax
+%%cap:  cmp     ecx,MAX_LINES           ; n = min(n, 65): fits cx
+        jbe     short %%ok
         mov     cx,MAX_LINES
-%%mul:  imul    ebx                     ; edx:eax = |along - pov| * step
-        shrd    eax,edx,6               ; eax = (i32)(that >> 6)
-        mov     esi,[esp+%2]            ; cross = (pov' << 16) + eax
-        shl     esi,16
-        add     esi,eax
-        mov     edx,ebx                 ; edx = step
+%%ok:
 %endmacro
 
-; *out = {al, k << 6, esi}; cx = k * boundary stride, %1 = the shift
-; that makes it k << 6.  Then returns.
-%macro STORE 1
-        mov     bx,[esp+ARG_OUT]            ; out->face = f
-        mov     [bx],al
-        movzx   ecx,cx
-%if %1
-        shl     ecx,%1                  ; along = k << 6
-%endif
-        mov     [bx+4],ecx              ; out->along
-        mov     [bx+8],esi              ; out->cross
-        pop     edi
-        pop     esi
-        pop     ebx
-        pop     ebp
-        o32 ret
+; boundaries_within(first = eax, reach): ecx = reach < first ? (jump to %1)
+; : (reach - first) / 64 + 1.  Keeps eax.
+%macro WITHIN 1
+        mov     ecx,[reach]             ; ecx = reach - first
+        sub     ecx,eax
+        jl      %1                      ; reach < first: none
+        shr     ecx,6                   ; ecx = (reach - first) / 64 + 1
+        inc     ecx
 %endmacro
 
-; extern "C" void asm_ray_xz(const WallMaps *w, const TrigTables AUX *t,
-;                            i32 x, i32 y, i32 angle, i32 reach, AxisHit *out)
-asm_ray_xz:
-        push    ebp
-        push    ebx
-        push    esi
-        push    edi
-        mov     ax,[esp+ARG_ANGLE]          ; if (angle == 90 || angle == 270)
+; ray_xz at (px, py), angle ang, reach [reach].  Out: al = face (0: none),
+; esi = cross, ecx = lx = |along - x| * sec (when al != 0).
+; Clobbers eax ebx ecx edx esi edi bp.
+xz_ray:
+        mov     ax,[ang]                ; if (angle == 90 || angle == 270)
         cmp     ax,ANGLE_90             ;   return {0, 0, 0}
         je      @@none
         cmp     ax,ANGLE_270
         je      @@none
-        mov     ecx,[esp+ARG_X]             ; ecx = x
+        mov     ecx,[px]                ; ecx = x
         mov     edi,ecx                 ; along = x & ~(CELL - 1)
         and     edi,-CELL
         mov     bp,1                    ; dk = east ? 1 : -1
@@ -102,48 +124,59 @@ asm_ray_xz:
         neg     bp
         jmp     short @@dir
 @@east: add     edi,CELL                ;   along += CELL
-@@dir:  FIRST_STEP XSTEP_Y,ARG_Y
-        sar     edi,6                   ; di = &w->xwall[k], k = along >> 6
-        add     di,[esp+ARG_W]
-        jcxz    @@none                  ; no boundary within reach
-        jmp     short @@test
+@@dir:  mov     bx,[tidx]               ; ebx = step = t->xstep_y[angle]
+        mov     ebx,[fs:bx+XSTEP_Y]
+        mov     eax,edi                 ; eax = first = |along - x|
+        sub     eax,ecx
+        jns     short @@abs
+        neg     eax
+@@abs:  WITHIN  @@none                  ; ecx = boundaries within reach
+        imul    ebx                     ; edx:eax = first * step
+        shrd    eax,edx,6               ; eax = (i32)(that >> 6)
+        mov     esi,[py]                ; cross = (y << 16) + eax
+        shl     esi,16
+        add     esi,eax
+        INSIDE  @@none                  ; ecx = boundaries to look at
+        sub     esi,ebx                 ; biased one step back (the loop steps first)
+        mov     edx,ebx                 ; edx = step
+        sar     edi,6                   ; di = &w->xwall[k] - dk, k = along >> 6
+        add     di,[wptr]
+        sub     di,bp
+        xor     al,al                   ; f = 0
 ; register map of the walk (walk<MAP_CELLS, 1>):
 ;   esi = cross (16.16 y)    edx = step    ds:di = &xwall[k]    bp = dk
 ;   cx = boundaries left    bx = line offset (cross >> 22) * 64    al = face
-@@next: dec     cx                      ; --n == 0: nothing within reach
-        jz      short @@none
+@@walk: add     esi,edx                 ; cross += step
         add     di,bp                   ; k += dk
-        add     esi,edx                 ; cross += step
-@@test: mov     ebx,esi                 ; bx = cross >> 16
-        shr     ebx,16
-        cmp     bx,WORLD                ; (u32)cross >= WORLD << 16: left
-        jae     short @@none
-        and     bx,(MAP_CELLS-1)*MAP_CELLS ; bx = (cross >> 22) * MAP_CELLS
-        mov     al,[bx+di]              ; f = xwall[line + k]
-        test    al,al                   ; f == 0: keep walking
-        jz      short @@next
+        shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
+        and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
+        or      al,[bx+di]              ; f = xwall[line + k]
+        loopz   @@walk                  ; f == 0 and boundaries left: next
+        test    al,al                   ; f == 0: nothing within reach
+        jz      short @@none
         cmp     al,EDGE                 ; f == EDGE: nothing
-        jne     short @@hit
-@@none: xor     al,al                   ; {0, 0, 0}: f = 0, k = 0, cross = 0
-        xor     esi,esi
-        mov     di,[esp+ARG_W]
-@@hit:  mov     cx,di                   ; cx = k = di - w->xwall
-        sub     cx,[esp+ARG_W]
-        STORE   6
+        je      short @@none
+        sub     di,[wptr]               ; ecx = along = k << 6
+        movzx   ecx,di
+        shl     ecx,6
+        sub     ecx,[px]                ; ecx = |along - x|
+        jns     short @@len
+        neg     ecx
+@@len:  imul    ecx,[sec]               ; lx = (u32)|along - x| * (u32)sec
+        ret
+@@none: xor     al,al                   ; {0, 0, 0}
+        ret
 
-; extern "C" void asm_ray_yz(const WallMaps *w, const TrigTables AUX *t,
-;                            i32 x, i32 y, i32 angle, i32 reach, AxisHit *out)
-asm_ray_yz:
-        push    ebp
-        push    ebx
-        push    esi
-        push    edi
-        mov     ax,[esp+ARG_ANGLE]          ; if (angle == 0 || angle == 180)
+; ray_yz at (px, py), angle ang, reach [reach].  Out: al = face (0: none),
+; esi = cross, ecx = ly = |along - y| * csc (when al != 0).
+; Clobbers eax ebx ecx edx esi edi bp.
+yz_ray:
+        mov     ax,[ang]                ; if (angle == 0 || angle == 180)
         test    ax,ax                   ;   return {0, 0, 0}
         je      @@none
         cmp     ax,ANGLE_180
         je      @@none
-        mov     ecx,[esp+ARG_Y]             ; ecx = y
+        mov     ecx,[py]                ; ecx = y
         mov     edi,ecx                 ; along = y & ~(CELL - 1)
         and     edi,-CELL
         mov     bp,-MAP_CELLS           ; dk * MAP_CELLS = south ? 64 : -64
@@ -151,34 +184,204 @@ asm_ray_yz:
         jae     short @@dir
         neg     bp
         add     edi,CELL                ;   along += CELL
-@@dir:  FIRST_STEP YSTEP_X,ARG_X
-        add     di,[esp+ARG_W]              ; di = &w->ywall[k * 64] = along
+@@dir:  mov     bx,[tidx]               ; ebx = step = t->ystep_x[angle]
+        mov     ebx,[fs:bx+YSTEP_X]
+        mov     eax,edi                 ; eax = first = |along - y|
+        sub     eax,ecx
+        jns     short @@abs
+        neg     eax
+@@abs:  WITHIN  @@none                  ; ecx = boundaries within reach
+        imul    ebx                     ; edx:eax = first * step
+        shrd    eax,edx,6               ; eax = (i32)(that >> 6)
+        mov     esi,[px]                ; cross = (x << 16) + eax
+        shl     esi,16
+        add     esi,eax
+        INSIDE  @@none                  ; ecx = boundaries to look at
+        sub     esi,ebx                 ; biased one step back (the loop steps first)
+        mov     edx,ebx                 ; edx = step
+        add     di,[wptr]               ; di = &w->ywall[k * 64] - dk * 64 (= along)
         add     di,YWALL
-        jcxz    @@none                  ; no boundary within reach
-        jmp     short @@test
+        sub     di,bp
+        xor     al,al                   ; f = 0
 ; register map of the walk (walk<1, MAP_CELLS>):
 ;   esi = cross (16.16 x)    edx = step    ds:di = &ywall[k * 64]
 ;   bp = dk * 64    cx = boundaries left    bx = column cross >> 22    al = face
-@@next: dec     cx                      ; --n == 0: nothing within reach
-        jz      short @@none
+@@walk: add     esi,edx                 ; cross += step
         add     di,bp                   ; k += dk
-        add     esi,edx                 ; cross += step
-@@test: mov     ebx,esi                 ; bx = cross >> 22
-        shr     ebx,22
-        cmp     bx,MAP_CELLS            ; (u32)cross >= WORLD << 16: left
-        jae     short @@none
-        mov     al,[bx+di]              ; f = ywall[k * 64 + column]
-        test    al,al                   ; f == 0: keep walking
-        jz      short @@next
+        shld    ebx,esi,10              ; bx low 10 bits = cross >> 22 (< 64 inside)
+        and     bx,MAP_CELLS-1          ; bx = cross >> 22
+        or      al,[bx+di]              ; f = ywall[k * 64 + column]
+        loopz   @@walk                  ; f == 0 and boundaries left: next
+        test    al,al                   ; f == 0: nothing within reach
+        jz      short @@none
         cmp     al,EDGE                 ; f == EDGE: nothing
-        jne     short @@hit
-@@none: xor     al,al                   ; {0, 0, 0}: f = 0, k = 0, cross = 0
-        xor     esi,esi
-        mov     di,[esp+ARG_W]
-        add     di,YWALL
-@@hit:  mov     cx,di                   ; cx = k * 64 = di - w->ywall = along
-        sub     cx,[esp+ARG_W]
-        sub     cx,YWALL
-        STORE   0
+        je      short @@none
+        sub     di,[wptr]               ; ecx = along = k * 64 = di - w->ywall
+        sub     di,YWALL
+        movzx   ecx,di
+        sub     ecx,[py]                ; ecx = |along - y|
+        jns     short @@len
+        neg     ecx
+@@len:  imul    ecx,[csc]               ; ly = (u32)|along - y| * (u32)csc
+        ret
+@@none: xor     al,al                   ; {0, 0, 0}
+        ret
+
+; extern "C" void asm_gen_view(const WallMaps *w, const TrigTables AUX *t,
+;                              i32 x, i32 y, i32 angle, View *v)
+asm_gen_view:
+        push    ebp
+        push    ebx
+        push    esi
+        push    edi
+        mov     ax,[esp+16+4]           ; wptr = w
+        mov     [wptr],ax
+        mov     ax,[esp+16+8]           ; tptr = t
+        mov     [tptr],ax
+        add     ax,VIEW_COS             ; ccos = &t->view_cos[0]
+        mov     [ccos],ax
+        mov     eax,[esp+16+12]         ; px = x
+        mov     [px],eax
+        mov     eax,[esp+16+16]         ; py = y
+        mov     [py],eax
+        mov     ax,[esp+16+20]          ; a = angle - HALF_FOV
+        sub     ax,HALF_FOV
+        jns     short @@a0              ; if (a < 0) a += ANGLES
+        add     ax,ANGLES
+@@a0:   mov     [ang],ax
+        mov     ax,[esp+16+24]          ; cptr = &v->col[0]
+        mov     [cptr],ax
+        mov     dword [far_],0          ; farthest = 0
+; the column loop: i runs with cptr (&v->col[i]) and ccos (&view_cos[i])
+@@col:  mov     bx,[ang]                ; tidx = t + a * 4
+        shl     bx,2
+        add     bx,[tptr]
+        mov     [tidx],bx
+        mov     eax,[fs:bx+SEC_ABS]     ; sec = t->sec_abs[a]
+        mov     [sec],eax
+        mov     edx,[fs:bx+CSC_ABS]     ; csc = t->csc_abs[a]
+        mov     [csc],edx
+        or      ecx,-1                  ; lx = ly = 0xFFFFFFFF
+        mov     [lx],ecx
+        mov     [ly],ecx
+        mov     dword [reach],NO_REACH  ; the first ray: unlimited
+        test    edx,edx                 ; if (csc && csc < sec): steep
+        jz      short @@shallow
+        cmp     edx,eax
+        jge     short @@shallow
+; steep: XZ first, then YZ as far as it could still win
+        call    xz_ray                  ; hx = ray_xz(..., NO_REACH)
+        mov     [hxf],al
+        mov     [hxc],esi
+        test    al,al                   ; !hx.face: reach stays NO_REACH
+        jz      short @@y2
+        mov     [lx],ecx                ; lx = ray_length(...)
+        xor     eax,eax                 ; reach = lx ? (lx - 1) / csc : 0
+        jecxz   @@r2
+        lea     eax,[ecx-1]
+        xor     edx,edx
+        div     dword [csc]
+@@r2:   mov     [reach],eax
+@@y2:   call    yz_ray                  ; hy = ray_yz(..., reach)
+        mov     [hyf],al
+        mov     [hyc],esi
+        test    al,al                   ; if (hy.face) ly = ray_length(...)
+        jz      short @@pick
+        mov     [ly],ecx
+        jmp     short @@pick
+; shallow: YZ first, then XZ as far as it could still win
+@@shallow:
+        call    yz_ray                  ; hy = ray_yz(..., NO_REACH)
+        mov     [hyf],al
+        mov     [hyc],esi
+        test    al,al                   ; !hy.face: reach stays NO_REACH
+        jz      short @@x2
+        mov     [ly],ecx                ; ly = ray_length(...)
+        mov     ebx,[sec]               ; reach = sec ? ly / sec : NO_REACH
+        test    ebx,ebx
+        jz      short @@x2
+        mov     eax,ecx
+        xor     edx,edx
+        div     ebx
+        mov     [reach],eax
+@@x2:   call    xz_ray                  ; hx = ray_xz(..., reach)
+        mov     [hxf],al
+        mov     [hxc],esi
+        test    al,al                   ; if (hx.face) lx = ray_length(...)
+        jz      short @@pick
+        mov     [lx],ecx
+; the nearer wins, ties to XZ: dl = style, dh = texcol, eax = length
+@@pick: mov     dl,[hxf]                ; if (hx.face && lx <= ly)
+        test    dl,dl
+        jz      short @@tryy
+        mov     eax,[lx]
+        cmp     eax,[ly]
+        ja      short @@tryy
+        mov     dh,[hxc+2]              ; col = (hx.cross >> 16) & 63
+        and     dh,TEX-1
+        mov     cx,[ang]                ; east (a < 90 || a > 270): col
+        cmp     cx,ANGLE_90
+        jb      short @@dist
+        cmp     cx,ANGLE_270
+        ja      short @@dist
+        xor     dh,TEX-1                ; else 63 - col
+        jmp     short @@dist
+@@tryy: mov     dl,[hyf]                ; else if (hy.face)
+        test    dl,dl
+        jz      short @@void
+        mov     eax,[ly]
+        mov     dh,[hyc+2]              ; col = (hy.cross >> 16) & 63
+        and     dh,TEX-1
+        mov     cx,[ang]                ; south (0 < a < 180): 63 - col
+        test    cx,cx
+        jz      short @@dist
+        cmp     cx,ANGLE_180
+        jae     short @@dist
+        xor     dh,TEX-1
+; corrected_distance: d = ((i64)length * view_cos[i] + 2^45) >> 46, clamped
+@@dist: mov     bx,[ccos]               ; edx:eax = length * t->view_cos[i]
+        mov     cx,dx                   ; (cx = style, texcol)
+        imul    dword [fs:bx]
+        add     edx,1 << 13             ; + 2^45 (the low half gets 0)
+        sar     edx,14                  ; d = >> 46
+        cmp     edx,MIN_DISTANCE        ; d < MIN_DISTANCE: MIN_DISTANCE
+        jge     short @@lo
+        mov     dx,MIN_DISTANCE
+@@lo:   cmp     edx,MAX_DISTANCE        ; d >= MAX_DISTANCE: MAX_DISTANCE - 1
+        jl      short @@store
+        mov     dx,MAX_DISTANCE-1
+        jmp     short @@store
+@@void: xor     cx,cx                   ; nothing: style 0, texcol 0,
+        mov     dx,MAX_DISTANCE-1       ;   d = MAX_DISTANCE - 1
+; v->col[i] = {style, texcol, d, a}; farthest = max(farthest, d)
+@@store:
+        mov     bx,[cptr]
+        mov     [bx],cx                 ; style, texcol
+        mov     [bx+2],dx               ; distance
+        mov     ax,[ang]
+        mov     [bx+4],ax               ; angle
+        movzx   edx,dx                  ; if (d > farthest) farthest = d
+        cmp     edx,[far_]
+        jle     short @@next
+        mov     [far_],edx
+@@next: add     bx,COL_SIZE             ; ++i
+        mov     [cptr],bx
+        add     word [ccos],4
+        inc     ax                      ; if (++a == ANGLES) a = 0
+        cmp     ax,ANGLES
+        jne     short @@a1
+        xor     ax,ax
+@@a1:   mov     [ang],ax
+        mov     ax,[esp+16+24]          ; i < VIEW_W: bx != &v->col[VIEW_W]
+        add     ax,FARTHEST
+        cmp     bx,ax
+        jne     @@col
+        mov     edx,[far_]              ; v->farthest = farthest
+        mov     [bx],edx
+        pop     edi
+        pop     esi
+        pop     ebx
+        pop     ebp
+        o32 ret
 
 section .note.GNU-stack noalloc noexec nowrite progbits

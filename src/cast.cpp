@@ -10,7 +10,6 @@
 //  * a POV exactly on a boundary looking back at it sees that boundary at
 //    distance 0 (clamped to MIN_DISTANCE) instead of skipping it.
 #include "cast.h"
-#include "routines.h"
 
 namespace {
 constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;   // cross coordinate must stay below
@@ -85,14 +84,14 @@ RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 an
     AxisHit hx, hy;
     u32 lx = 0xFFFFFFFF, ly = 0xFFFFFFFF;
     if (csc && csc < sec) {                                     // steep: XZ first
-        hx = active_routines->ray_xz(w, t, x, y, angle, NO_REACH);
+        hx = ray_xz(w, t, x, y, angle, NO_REACH);
         if (hx.face) lx = ray_length(hx.along, x, sec);
-        hy = active_routines->ray_yz(w, t, x, y, angle, !hx.face ? NO_REACH : lx ? (i32)((lx - 1) / (u32)csc) : 0);
+        hy = ray_yz(w, t, x, y, angle, !hx.face ? NO_REACH : lx ? (i32)((lx - 1) / (u32)csc) : 0);
         if (hy.face) ly = ray_length(hy.along, y, csc);
     } else {                                                    // shallow: YZ first
-        hy = active_routines->ray_yz(w, t, x, y, angle, NO_REACH);
+        hy = ray_yz(w, t, x, y, angle, NO_REACH);
         if (hy.face) ly = ray_length(hy.along, y, csc);
-        hx = active_routines->ray_xz(w, t, x, y, angle, hy.face && sec ? (i32)(ly / (u32)sec) : NO_REACH);
+        hx = ray_xz(w, t, x, y, angle, hy.face && sec ? (i32)(ly / (u32)sec) : NO_REACH);
         if (hx.face) lx = ray_length(hx.along, x, sec);
     }
     if (hx.face && lx <= ly) {

@@ -5,6 +5,7 @@
 #include "platform.h"
 #include "present.h"
 #include "reader.h"
+#include "routines.h"
 
 namespace {
 
@@ -112,7 +113,8 @@ void render_frame(Engine *e)
 {
     u32 t = plat::clock();
     plat::bind_aux(e->trig);
-    gen_view(&e->walls, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16, e->pov.y >> 16, e->pov.angle, &e->view);
+    active_routines->gen_view(&e->walls, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16, e->pov.y >> 16, e->pov.angle,
+                              &e->view);
     e->times.cast += lap(&t);
     plat::bind_aux(e->textures);
     plat::bind_frame(e->frame);

@@ -1,15 +1,14 @@
-// routines.h -- the engine's five hot routines, chosen at run time.
+// routines.h -- the engine's hot routines, chosen at run time.
 //
 // RAYCASTR.EXE carries two sets: the portable C++ ones (the reference) and
-// the 386 assembly ones (asm/cast.asm, asm/draw.asm, asm/present.asm), which
+// the 386 assembly ones (asm/cast.asm: all of GenView; asm/draw.asm; asm/present.asm), which
 // must give the same bits.  The engine calls through `active_routines`;
 // /C points it at the C++ set and /SELFTEST runs both side by side.
 #pragma once
 #include "cast.h"
 
 struct Routines {
-    AxisHit (*ray_xz)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach);
-    AxisHit (*ray_yz)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach);
+    void (*gen_view)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
     void (*draw_slice)(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step);
     void (*fill_floor_ceiling)(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);

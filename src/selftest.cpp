@@ -7,53 +7,40 @@
 namespace {
 
 constexpr int LOGGED = 3;                 // mismatches described in full
-constexpr int ANGLE_SWEEP = 37;           // sweep step, engine units (prime: all residues)
 constexpr int POV_STRIDE = 8;             // cells between ray-case POVs
 constexpr int CELL_STRIDE = 67;           // cells between frame POVs (coprime to 4096)
-
-Text &log_hit(Text &t, const char *name, const AxisHit &h)
-{
-    return t.str(name).str(" {").num(h.face).chr(' ').num(h.along).chr(' ').num(h.cross).chr('}');
-}
 
 void mismatch(SelftestResult *r, Text &line)
 {
     if (r->mismatches++ < LOGGED) r->first.str(line.c_str()).nl();
 }
 
-bool same(const AxisHit &a, const AxisHit &b)
+Text &log_column(Text &t, const char *name, const Column &c)
 {
-    return a.face == b.face && a.along == b.along && a.cross == b.cross;
+    return t.str(name).str(" {").num(c.style).chr(' ').num(c.texcol).chr(' ').num(c.distance).chr(' ').num(c.angle).chr('}');
 }
 
-void ray_case_reach(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, i32 reach,
-                    SelftestResult *r)
+View ref_view, test_view;                 // ~1.5 KB each: static, not on the stack
+
+// One whole View (VIEW_W rays, each both axis rays and the corrected
+// distance) from (x, y) looking at `a`, by ref and by test; a View that
+// differs is one mismatch, described by its first differing column.
+void view_case(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
 {
     const TrigTables AUX *t = aux_ptr<TrigTables>(e->trig);
-    AxisHit rx = ref.ray_xz(&e->walls, t, x, y, a, reach), tx = test.ray_xz(&e->walls, t, x, y, a, reach);
-    AxisHit ry = ref.ray_yz(&e->walls, t, x, y, a, reach), ty = test.ray_yz(&e->walls, t, x, y, a, reach);
-    ++r->rays;
-    if (same(rx, tx) && same(ry, ty)) return;
+    ref.gen_view(&e->walls, t, x, y, a, &ref_view);
+    test.gen_view(&e->walls, t, x, y, a, &test_view);
+    r->rays += VIEW_W;
     Text line;
-    line.str("ray ").num(x).chr(' ').num(y).chr(' ').num(a).str(" reach ").num(reach).chr(':');
-    if (!same(rx, tx)) log_hit(log_hit(line.str(" xz"), " ref", rx), " test", tx);
-    if (!same(ry, ty)) log_hit(log_hit(line.str(" yz"), " ref", ry), " test", ty);
-    mismatch(r, line);
-}
-
-// Each case runs unlimited and with a reach that varies from case to case
-// (0..699 units), as cast_ray's second ray is.
-void ray_case(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
-{
-    ray_case_reach(e, ref, test, x, y, a, NO_REACH, r);
-    ray_case_reach(e, ref, test, x, y, a, (x + y + a) % 700, r);
-}
-
-void ray_angles(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, SelftestResult *r)
-{
-    for (i32 c = 0; c < ANGLES; c += 45 * DEG)
-        for (i32 d = -1; d <= 1; ++d) ray_case(e, ref, test, x, y, (c + d + ANGLES) % ANGLES, r);
-    for (i32 a = 1; a < ANGLES; a += ANGLE_SWEEP) ray_case(e, ref, test, x, y, a, r);
+    line.str("view ").num(x).chr(' ').num(y).chr(' ').num(a).chr(':');
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Column &p = ref_view.col[i], &q = test_view.col[i];
+        if (p.style == q.style && p.texcol == q.texcol && p.distance == q.distance && p.angle == q.angle) continue;
+        log_column(log_column(line.str(" column ").num(i), " ref", p), " test", q);
+        return mismatch(r, line);
+    }
+    if (ref_view.farthest != test_view.farthest)
+        mismatch(r, line.str(" farthest ref ").num(ref_view.farthest).str(" test ").num(test_view.farthest));
 }
 
 // Bytes of rows x width at a (stride sa) and b (stride sb) that differ.
@@ -90,8 +77,6 @@ void frame_check(SelftestResult *r, const Pov &p, const char *what, u32 bytes)
     mismatch(r, line.str(": ").str(what).str(", ").num(bytes).str(" bytes differ"));
 }
 
-View ref_view;                            // ~1.5 KB: static, not on the stack
-
 // One frame at e->pov: ref draws and presents it (video memory then holds
 // ref's frame), test draws it (compared with that) and, over spoilt video
 // memory, presents it (compared with test's ScreenBuffer and face).
@@ -124,10 +109,14 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
 void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
 {
     plat::bind_aux(e->trig);
-    static const i32 offsets[][2] = {{CELL / 2, CELL / 2}, {0, CELL / 2}, {CELL / 2, 0}, {0, 0}};
+    static const i32 offsets[][2] = {{CELL / 2, CELL / 2}, {0, CELL / 2}, {CELL / 2, 0}, {0, 0}, {17, 45}, {63, 1}};
+    int n = 0;
     for (i32 row = 0; row < MAP_CELLS; row += POV_STRIDE)
-        for (i32 col = 0; col < MAP_CELLS; col += POV_STRIDE)
-            for (const auto &d : offsets) ray_angles(e, ref, test, col * CELL + d[0], row * CELL + d[1], r);
+        for (i32 col = 0; col < MAP_CELLS; col += POV_STRIDE, ++n) {
+            const i32 *d = offsets[n % 6];
+            for (i32 a = HALF_FOV; a < ANGLES; a += VIEW_W)     // the fans cover every angle once
+                view_case(e, ref, test, col * CELL + d[0], row * CELL + d[1], a, r);
+        }
 }
 
 void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r)

@@ -1,21 +1,23 @@
 // selftest.h -- /SELFTEST: one routine set (the 386 assembly) checked
 // against another (the C++ reference) inside the program, on the loaded
-// scene: every AxisHit field of >= 10,000 ray cases, and whole frames --
-// the View, all ScreenBuffer bytes and the present blit into video memory.
+// scene: whole Views (every Column of >= 10,000 rays, and farthest), and
+// whole frames -- the View, all ScreenBuffer bytes and the present blit into
+// video memory.
 #pragma once
 #include "engine.h"
 #include "routines.h"
 
 struct SelftestResult {
-    u32 rays = 0;          // (POV, angle) cases, each casting ray_xz and ray_yz
+    u32 rays = 0;          // rays (View columns) compared, VIEW_W a View
     u32 frames = 0;
-    u32 mismatches = 0;    // ray cases and frame checks that differ
+    u32 mismatches = 0;    // Views and frame checks that differ
     Text first;            // the first few mismatches, one a line
 };
 
-// Ray cases: grid positions, x and y boundaries and grid corners over the
-// whole map, at every 45-degree class, one engine step either side of it,
-// and a sweep of all angles.
+// Views from POVs every 8 cells over the whole map (cell centres, x and y
+// boundaries, grid corners and off-grid points), six per POV so that their
+// fans cover all 1440 angles (the axes and diagonals, and either side of
+// them, included).
 void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, SelftestResult *r);
 
 // `count` frames from POVs spread over the scene's open cells; each is

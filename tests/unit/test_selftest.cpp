@@ -20,12 +20,18 @@ struct Loaded {
     ~Loaded() { engine_free(e.get()); }
 };
 
-// Wrong only at 45 degrees from x = 544: one field of the xz ray.
-AxisHit bad_ray_xz(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, i32 reach)
+// Wrong only from x = 575 looking at 600: one field of one column.
+void bad_gen_view(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, View *v)
 {
-    AxisHit h = ray_xz(w, t, x, y, a, reach);
-    if (a == 180 && x == 544) h.cross += 1;
-    return h;
+    gen_view(w, t, x, y, a, v);
+    if (a == 600 && x == 575) v->col[77].texcol ^= 1;
+}
+
+// Right columns, wrong farthest everywhere.
+void bad_farthest(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, View *v)
+{
+    gen_view(w, t, x, y, a, v);
+    v->farthest += 1;
 }
 
 // One wrong pixel at the top of every slice of an odd number of rows.
@@ -50,18 +56,30 @@ TEST(Selftest, ReferenceAgainstItselfFindsNothing)
     EXPECT_GE(r.rays, 10000u);
     EXPECT_EQ(r.frames, 50u);
     EXPECT_EQ(r.mismatches, 0u);
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 32256 rays, 50 frames, 0 mismatches\n");
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 50 frames, 0 mismatches\n");
 }
 
-TEST(Selftest, CatchesAWrongRay)
+TEST(Selftest, CatchesAWrongGenView)
 {
     Loaded l;
     Routines bad = CPP_ROUTINES;
-    bad.ray_xz = bad_ray_xz;
+    bad.gen_view = bad_gen_view;
     SelftestResult r;
     selftest_rays(l.e.get(), CPP_ROUTINES, bad, &r);
-    EXPECT_GT(r.mismatches, 0u);
-    EXPECT_NE(std::string(r.first.c_str()).find("ray 544 "), std::string::npos) << r.first.c_str();
+    EXPECT_EQ(r.mismatches, 2u);               // y = 128 + 1 and 320 + 1
+    EXPECT_NE(std::string(r.first.c_str()).find("view 575 "), std::string::npos) << r.first.c_str();
+    EXPECT_NE(std::string(r.first.c_str()).find("column 77 "), std::string::npos) << r.first.c_str();
+}
+
+TEST(Selftest, CatchesAWrongFarthest)
+{
+    Loaded l;
+    Routines bad = CPP_ROUTINES;
+    bad.gen_view = bad_farthest;
+    SelftestResult r;
+    selftest_rays(l.e.get(), CPP_ROUTINES, bad, &r);
+    EXPECT_EQ(r.mismatches, 384u);
+    EXPECT_NE(std::string(r.first.c_str()).find("farthest ref "), std::string::npos) << r.first.c_str();
 }
 
 TEST(Selftest, CatchesAWrongBlit)
