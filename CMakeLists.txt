@@ -25,22 +25,27 @@ set(CORE_SOURCES
     src/options.cpp
     src/replay.cpp
     src/engine.cpp
-    src/game.cpp)
+    src/game.cpp
+    src/variants.cpp)
+# Compiled for the 387 in RAYCASTR.EXE (cmake/dos.cmake FLOAT): /P:float.
+set(FLOAT_SOURCES src/variant_float.cpp)
 
 # ---- host ------------------------------------------------------------------
-add_library(rc_core STATIC ${CORE_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
+add_library(rc_core STATIC ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
 target_include_directories(rc_core PUBLIC src)
 target_compile_options(rc_core PRIVATE -Wall -Wextra)
 add_executable(raycastr-host src/host/main.cpp)
 target_link_libraries(raycastr-host rc_core)
 add_subdirectory(tools/mkdata)
 add_subdirectory(tools/stages)
+add_subdirectory(tools/accuracy)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
 dos_executable(NAME RAYCASTR.EXE
     SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp src/dos/asm_routines.cpp
     NOBUILTIN src/dos/rt.cpp
+    FLOAT ${FLOAT_SOURCES}
     ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/draw.asm asm/present.asm)
 include(cmake/dist.cmake)              # `dist`: build/RAYCASTR.ZIP
 

@@ -16,20 +16,29 @@ set(DOS_CXXFLAGS
 set(DOS_OBJ_DIR ${CMAKE_BINARY_DIR}/dos)
 file(MAKE_DIRECTORY ${DOS_OBJ_DIR})
 
-# dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>])
+# FLOAT files are compiled for the 387 (without -mno-80387); they must not
+# call a maths library (the link has none) nor pass doubles to other files.
+set(DOS_FLOAT_CXXFLAGS ${DOS_CXXFLAGS})
+list(REMOVE_ITEM DOS_FLOAT_CXXFLAGS -mno-80387)
+
+# dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>] [FLOAT <cpp...>])
 function(dos_executable)
-  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN" ${ARGN})
+  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN;FLOAT" ${ARGN})
   set(objs)
-  foreach(src IN LISTS D_SOURCES D_NOBUILTIN)
+  foreach(src IN LISTS D_SOURCES D_NOBUILTIN D_FLOAT)
     file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/${src})
     string(REPLACE "/" "_" tag ${rel})
     set(obj ${DOS_OBJ_DIR}/${tag}.o)
     set(extra)
+    set(flags ${DOS_CXXFLAGS})
     if(src IN_LIST D_NOBUILTIN)
       set(extra -fno-builtin)
     endif()
+    if(src IN_LIST D_FLOAT)
+      set(flags ${DOS_FLOAT_CXXFLAGS})
+    endif()
     add_custom_command(OUTPUT ${obj}
-      COMMAND ${DOS_CXX} ${DOS_CXXFLAGS} ${extra} -MD -MF ${obj}.d
+      COMMAND ${DOS_CXX} ${flags} ${extra} -MD -MF ${obj}.d
               -c ${CMAKE_SOURCE_DIR}/${src} -o ${obj}
       DEPENDS ${CMAKE_SOURCE_DIR}/${src}
       DEPFILE ${obj}.d

@@ -6,6 +6,7 @@
 #include "present.h"
 #include "reader.h"
 #include "routines.h"
+#include "variants.h"
 
 namespace {
 
@@ -99,6 +100,7 @@ void engine_free(Engine *e)
     plat::far_free(&e->frame);
     plat::far_free(&e->textures);
     plat::far_free(&e->trig);
+    plat::far_free(&e->fine);
 }
 
 // t = now - *since, *since = now: one stage's share of the clock.
@@ -113,7 +115,8 @@ void render_frame(Engine *e)
 {
     u32 t = plat::clock();
     plat::bind_aux(e->trig);
-    active_routines->gen_view(&e->walls, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16, e->pov.y >> 16, e->pov.angle,
+    if (e->precision) variant_frame(e);    // /P:fine, dda, float (variants.h)
+    else active_routines->gen_view(&e->walls, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16, e->pov.y >> 16, e->pov.angle,
                               &e->view);
     e->times.cast += lap(&t);
     plat::bind_aux(e->textures);

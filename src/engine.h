@@ -21,6 +21,8 @@ struct Engine {
     Far trig, textures, frame;  // far segments (see seg.h)
     int face = 0;               // face frame shown, 0..4
     StageTimes times = {};      // accumulated by render_frame / present_frame
+    u8 precision = 0;           // /P: which GenView (variants.h; 0 = seed)
+    Far fine = {0, 0};          // /P:fine's tables (variants.h), else unallocated
 };
 
 // Loads the scene and its textures and faces, builds the tables.  On error

@@ -7,6 +7,7 @@
 #include "platform.h"
 #include "replay.h"
 #include "selftest.h"
+#include "variants.h"
 
 namespace {
 
@@ -253,6 +254,7 @@ int game_main(int argc, const char **argv)
         return 0;
     }
     if (!engine_load(&engine, o.scene ? o.scene : DEFAULT_SCENE, &err)) quit(err, 2);
+    if (!variant_prepare(&engine, (Precision)o.precision, &err)) quit(err, 2);
     if (o.has_pov) {
         if (cell_at(engine.scene.cells, o.pov_x, o.pov_y))
             quit(err.str("RAYCASTR: /POV is inside a wall"), 1);

@@ -1,6 +1,7 @@
 // options.cpp -- see options.h.
 #include "options.h"
 #include "config.h"
+#include "variants.h"
 
 const char HELP_TEXT[] =
     "RAYCASTR [scene] [switches]   a ray-casting engine after Raycastr (DDJ 7/1995)\n"
@@ -16,6 +17,7 @@ const char HELP_TEXT[] =
     "  /PLAY:file      play a recording back (ESC stops it)\n"
     "  /DUMP:n         with /PLAY or /BENCH: save every n-th frame as Dnnnnnn.PCX\n"
     "  /LOG:file       write the position of every frame\n"
+    "  /P:name         cast with variant seed (default), fine, dda or float\n"
     "  /?              this list\n"
     "Keys: arrows move and turn, + and - change the wall height, F12 saves the\n"
     "screen as RAYSHnnn.PCX, ESC quits.\n";
@@ -59,12 +61,18 @@ static bool option(const char *a, Options *o)
     if (starts_nocase(a, "/LOG:")) return file_arg(a + 5, &o->log);
     if (starts_nocase(a, "/FRAMES:")) return count(a + 8, &o->frames, 0);
     if (starts_nocase(a, "/DUMP:")) return count(a + 6, &o->dump, 1);
+    if (starts_nocase(a, "/P:")) {
+        Precision p;
+        if (!precision_by_name(a + 3, &p)) return false;
+        o->precision = p;
+        return true;
+    }
     return false;
 }
 
 static bool known(const char *a)
 {
-    static const char *const names[] = {"/POV:", "/SHOT:", "/VIEW:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:"};
+    static const char *const names[] = {"/POV:", "/SHOT:", "/VIEW:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:", "/P:"};
     for (const char *n : names)
         if (starts_nocase(a, n)) return true;
     return false;

@@ -18,6 +18,7 @@ struct Options {
     const char *play = nullptr;       // /PLAY:file: play a recording back
     i32 dump = 0;                     // /DUMP:n: every n-th frame as Dnnnnn.PCX
     const char *log = nullptr;        // /LOG:file: the POV of every frame
+    u8 precision = 0;                 // /P:name: the GenView variant (variants.h)
 };
 
 // Parses argv[1..]; on a bad switch returns false with the message in *err.

@@ -74,6 +74,25 @@ void sin_cos_q62(i32 angle, i64 *sin_q62, i64 *cos_q62)
     }
 }
 
+void sin_cos_q62_n(i32 angle, i32 per_turn, i64 *sin_q62, i64 *cos_q62)
+{
+    angle %= per_turn;
+    if (angle < 0) angle += per_turn;
+    i32 q90 = per_turn / 4, quadrant = angle / q90, in_q = angle % q90;
+    bool upper = 2 * in_q > q90;           // fold 45..90 onto 0..45
+    i32 oct = upper ? q90 - in_q : in_q;
+    u64 s, c;
+    taylor(PI_Q62 / (u64)(per_turn / 2) * (u64)oct, &s, &c);
+    if (upper) { u64 t = s; s = c; c = t; }
+    i64 sv = (i64)s, cv = (i64)c;
+    switch (quadrant) {
+    case 0: *sin_q62 = sv;  *cos_q62 = cv;  break;
+    case 1: *sin_q62 = cv;  *cos_q62 = -sv; break;
+    case 2: *sin_q62 = -sv; *cos_q62 = -cv; break;
+    default: *sin_q62 = -cv; *cos_q62 = sv; break;
+    }
+}
+
 void build_trig(TrigTables AUX *t)
 {
     for (i32 a = 0; a < ANGLES; ++a) {

@@ -36,3 +36,7 @@ void build_heights(HeightTables *h, i32 height_scale);
 // sin and cos of an angle in engine units as Q62 magnitudes with signs,
 // exposed for the table tests.
 void sin_cos_q62(i32 angle, i64 *sin_q62, i64 *cos_q62);
+
+// The same for an angle in units of 1/per_turn of a turn (per_turn a
+// multiple of 8), e.g. 11520 for 1/32 degree (the precision variants).
+void sin_cos_q62_n(i32 angle, i32 per_turn, i64 *sin_q62, i64 *cos_q62);

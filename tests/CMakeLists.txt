@@ -17,6 +17,21 @@ target_link_libraries(engine_tests rc_core GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(engine_tests)
 
+# The precision variants (/P:) on the hard cases, and again built with
+# UBSan (every core source, -fsanitize=undefined, no recovery).
+add_executable(variant_tests unit/test_variants.cpp)
+target_link_libraries(variant_tests rc_core GTest::gtest_main)
+target_include_directories(variant_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/accuracy)
+gtest_discover_tests(variant_tests)
+set(UBSAN_SOURCES ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
+list(TRANSFORM UBSAN_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/)
+add_executable(variant_tests_ubsan unit/test_variants.cpp ${UBSAN_SOURCES})
+target_include_directories(variant_tests_ubsan PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools/accuracy)
+target_compile_options(variant_tests_ubsan PRIVATE -fsanitize=undefined -fno-sanitize-recover=all)
+target_link_options(variant_tests_ubsan PRIVATE -fsanitize=undefined)
+target_link_libraries(variant_tests_ubsan GTest::gtest_main)
+add_test(NAME variant_tests_ubsan COMMAND variant_tests_ubsan)
+
 # /SELFTEST's comparison code catches deliberately wrong routines.
 add_executable(selftest_tests unit/test_selftest.cpp)
 target_link_libraries(selftest_tests rc_core GTest::gtest_main)

@@ -1,0 +1,141 @@
+// The precision variants (src/variants.h) on the hard cases of
+// tools/accuracy/hard_cases.h: every variant hits where the exact ray hits,
+// with the right style (or the other one of a tie at a grid corner), a
+// distance within 1 % or 1.5 units before the clamps, and no intermediate
+// outside 32 bits (checked.h counts them).  Also: View conventions shared
+// with gen_view, and /P: parsing.
+#include <gtest/gtest.h>
+#include <sstream>
+#include "accuracy.h"
+#include "hard_cases.h"
+#include "options.h"
+
+namespace {
+
+using namespace acc;
+
+struct Worlds {
+    World w[2];
+    Worlds() { make_pillars(&w[0]); make_open(&w[1]); }
+};
+const Worlds &worlds()
+{
+    static Worlds *ws = new Worlds;
+    return *ws;
+}
+const HeightTables &heights()
+{
+    static HeightTables *h = [] { auto *t = new HeightTables; build_heights(t, HEIGHT_SCALE_DEFAULT); return t; }();
+    return *h;
+}
+
+// Failures of one variant on one POV, as text (empty: all good).
+std::string check_pov(Precision p, const World &w, int x, int y, int a)
+{
+    View v;
+    i32 raw[VIEW_W];
+    u32 before = range_violations;
+    run(p, w, x, y, a, &v, raw);
+    std::ostringstream out;
+    if (range_violations != before) out << " [" << range_violations - before << " intermediates beyond 32 bits]";
+    i32 farthest = 0;
+    for (int i = 0; i < VIEW_W; ++i) {
+        ColumnCheck c = check_column(p, w, x, y, a, i, v, raw, heights());
+        farthest = std::max<i32>(farthest, v.col[i].distance);
+        if (c.see_through) out << " col " << i << ": see-through (exact " << c.exact_perp << ")";
+        else if (!c.style_ok) out << " col " << i << ": style " << (int)v.col[i].style;
+        else if (c.exact_hit && c.dist_err > std::max(1.5, 0.01 * c.exact_perp))
+            out << " col " << i << ": distance " << c.raw << " vs exact " << c.exact_perp;
+        if (!c.exact_hit && c.variant_hit) out << " col " << i << ": hit where the exact ray hits nothing";
+        if (v.col[i].distance < MIN_DISTANCE || v.col[i].distance >= MAX_DISTANCE) out << " col " << i << ": unclamped";
+        if (v.col[i].texcol >= TEX) out << " col " << i << ": texcol";
+    }
+    if (farthest != v.farthest) out << " farthest " << v.farthest << " vs " << farthest;
+    return out.str();
+}
+
+class Hard : public ::testing::TestWithParam<Precision> {};
+
+TEST_P(Hard, EveryHardCaseIsStable)
+{
+    Precision p = GetParam();
+    int bad = 0;
+    for (const HardCase &hc : hard_cases()) {
+        const World &w = worlds().w[hc.world];
+        ASSERT_TRUE(w.open(hc.x, hc.y) || hc.x == 0 || hc.y == 0) << hc.what;
+        std::string f = check_pov(p, w, hc.x, hc.y, hc.angle);
+        if (!f.empty()) {
+            ++bad;
+            ADD_FAILURE() << PRECISION_NAMES[p] << " " << w.name << " " << hc.x << "," << hc.y << " angle " << hc.angle
+                          << " (" << hc.what << "):" << f.substr(0, 600);
+        }
+    }
+    EXPECT_EQ(bad, 0);
+}
+
+// The seed variant is gen_view itself.
+TEST(Variants, SeedIsGenView)
+{
+    const World &w = worlds().w[0];
+    for (const HardCase &hc : hard_cases()) {
+        View a, b;
+        i32 raw[VIEW_W];
+        gen_view(w.walls.get(), w.trig.get(), hc.x, hc.y, hc.angle, &a);
+        gen_view_seed(w.walls.get(), w.trig.get(), hc.x, hc.y, hc.angle, &b, raw);
+        ASSERT_EQ(0, std::memcmp(&a, &b, sizeof a));
+    }
+}
+
+// Column.angle: the nearest quarter degree of the variant's ray.
+TEST(Variants, ColumnAngleIsTheNearestQuarterDegree)
+{
+    const World &w = worlds().w[1];
+    for (Precision p : {PREC_FINE, PREC_DDA, PREC_FLOAT})
+        for (int pov : {0, 1, 719, 1439}) {
+            View v;
+            run(p, w, 2048, 2048, pov, &v, nullptr);
+            for (int i = 0; i < VIEW_W; ++i) {
+                double q = intended(p, w, pov, i) * 720.0 / M_PI;
+                double d = std::fmod(v.col[i].angle - q + 2 * ANGLES + 0.0, (double)ANGLES);
+                d = std::min(d, ANGLES - d);
+                ASSERT_LE(d, 0.5 + 1e-9) << PRECISION_NAMES[p] << " pov " << pov << " col " << i;
+            }
+        }
+}
+
+TEST(Variants, FineTables)
+{
+    const FineTables &f = *worlds().w[0].fine;
+    for (int k = 0; k < FINE_Q; ++k) {
+        double th = (k + 0.5) * M_PI / 2880.0;
+        ASSERT_NEAR(f.tan_q[k] / 1048576.0, std::tan(th), 2e-6 * std::tan(th) + 1e-6) << k;
+        ASSERT_NEAR(f.sec_q[k] / 1048576.0, 1 / std::cos(th), 2e-6 / std::cos(th) + 1e-6) << k;
+        ASSERT_GT(f.tan_q[k], 0);
+    }
+    for (int i = 0; i < VIEW_W; ++i) {
+        ASSERT_EQ(f.offset[i], (int)std::floor(std::atan((i - 119.5) / FOCAL) * 2880.0 / M_PI)) << i;
+        ASSERT_EQ(f.offset[i], -f.offset[VIEW_W - 1 - i] - 1);
+    }
+}
+
+TEST(Variants, SwitchP)
+{
+    for (int p = 0; p < PRECISIONS; ++p) {
+        Options o;
+        Text err;
+        std::string sw = std::string("/p:") + PRECISION_NAMES[p];
+        const char *argv[] = {"x", sw.c_str()};
+        ASSERT_TRUE(parse_options(2, argv, &o, &err)) << err.c_str();
+        EXPECT_EQ(o.precision, p);
+    }
+    Options o;
+    Text err;
+    const char *argv[] = {"x", "/P:double"};
+    EXPECT_FALSE(parse_options(2, argv, &o, &err));
+    EXPECT_NE(std::string(err.c_str()).find("bad value"), std::string::npos) << err.c_str();
+}
+
+INSTANTIATE_TEST_SUITE_P(All, Hard, ::testing::Values(PREC_SEED, PREC_FINE, PREC_DDA, PREC_FLOAT),
+                         [](const auto &info) { return std::string(PRECISION_NAMES[info.param]); });
+
+}  // namespace

@@ -1,0 +1,160 @@
+// accuracy.h -- host-only: the precision variants (src/variants.h) against
+// the exact float64 grid intersection of the ray each variant means to
+// cast.  Shared by tools/accuracy/accuracy.cpp (the measurement) and
+// tests/unit/test_variants.cpp (the hard cases).
+#pragma once
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+#include "checked.h"
+#include "scene.h"
+#include "variants.h"
+
+namespace acc {
+
+constexpr double FOCAL = 207.84609690826528;      // 120 / tan 30 degrees
+
+struct World {
+    std::string name;
+    std::vector<u8> cells = std::vector<u8>(MAP_CELLS * MAP_CELLS);
+    std::unique_ptr<WallMaps> walls = std::make_unique<WallMaps>();
+    std::unique_ptr<TrigTables> trig = std::make_unique<TrigTables>();
+    std::unique_ptr<FineTables> fine = std::make_unique<FineTables>();
+    void build()
+    {
+        build_walls(cells.data(), walls.get());
+        build_trig(trig.get());
+        build_fine(fine.get());
+    }
+    bool load(const std::string &path)
+    {
+        auto s = std::make_unique<Scene>();
+        Text err;
+        if (!scene_load(path.c_str(), s.get(), &err)) return false;
+        std::memcpy(cells.data(), s->cells, cells.size());
+        name = path.substr(path.find_last_of('/') + 1);
+        build();
+        return true;
+    }
+    bool open(int x, int y) const { return x >= 0 && y >= 0 && x < WORLD && y < WORLD && !cell_at(cells.data(), x, y); }
+};
+
+inline void run(Precision p, const World &w, int x, int y, int a, View *v, i32 *raw)
+{
+    switch (p) {
+    case PREC_SEED: gen_view_seed(w.walls.get(), w.trig.get(), x, y, a, v, raw); break;
+    case PREC_FINE: gen_view_fine(w.walls.get(), w.fine.get(), x, y, a, v, raw); break;
+    case PREC_DDA: gen_view_dda(w.walls.get(), w.trig.get(), x, y, a, v, raw); break;
+    default: gen_view_float(w.walls.get(), x, y, a, v, raw); break;
+    }
+}
+
+// The angle (radians) of the ray variant p means to cast for column i.
+inline double intended(Precision p, const World &w, int pov, int i)
+{
+    switch (p) {
+    case PREC_SEED: return (pov - HALF_FOV + i) * M_PI / 720.0;
+    case PREC_FINE: return (4.0 * pov + w.fine->offset[i] + 0.5) * M_PI / 2880.0;
+    default: return pov * M_PI / 720.0 + std::atan((i - 119.5) / FOCAL);
+    }
+}
+// The ideal pinhole camera's ray for column i (evenly spaced on the plane).
+inline double ideal(int pov, int i) { return pov * M_PI / 720.0 + std::atan((i - 119.5) / FOCAL); }
+
+struct Exact {
+    int style = 0;
+    bool x_wall = false;
+    double length = 0, cross = 0;
+    double other_length = -1;   // the other axis's hit, if any (ties at corners)
+    int other_style = 0;
+};
+
+// Walls of constant x (x_axis) or y, as cast_reference.h but for any angle;
+// faces from the boundary maps, so the conventions are the engine's.
+inline Exact exact_axis(const World &w, double x, double y, double th, bool x_axis)
+{
+    double dx = std::cos(th), dy = std::sin(th);
+    double p = x_axis ? x : y, q = x_axis ? y : x, dp = x_axis ? dx : dy, dq = x_axis ? dy : dx;
+    Exact h;
+    if (std::fabs(dp) < 1e-12) return h;
+    int k = dp > 0 ? (int)std::floor(p / 64) + 1 : (int)std::floor(p / 64);
+    for (;; k += dp > 0 ? 1 : -1) {
+        if (k < 0 || k > 64) return h;
+        double t = (64.0 * k - p) / dp, Q = q + t * dq;
+        if (std::fabs(Q - std::round(Q)) < 1e-7) Q = std::round(Q);
+        if (Q < 0 || Q >= 4096) return h;
+        int line = (int)std::floor(Q / 64);
+        u8 f = x_axis ? w.walls->xwall[line * 64 + k] : w.walls->ywall[k * 64 + line];
+        if (!f) continue;
+        if (f == EDGE) return h;
+        h.style = f;
+        h.x_wall = x_axis;
+        h.length = std::fabs(t);
+        h.cross = Q;
+        return h;
+    }
+}
+
+inline Exact exact(const World &w, double x, double y, double th)
+{
+    Exact hx = exact_axis(w, x, y, th, true), hy = exact_axis(w, x, y, th, false);
+    bool rx = hx.style && (!hy.style || !(hy.length < hx.length));
+    Exact r = rx ? hx : hy;
+    const Exact &o = rx ? hy : hx;
+    if (o.style && r.style) r.other_length = o.length, r.other_style = o.style;
+    return r;
+}
+
+inline int texcol_of(const Exact &e, double th)
+{
+    int col = (int)std::floor(e.cross) & 63;
+    bool rev = e.x_wall ? !(std::cos(th) > 0) : std::sin(th) > 0;
+    return rev ? 63 - col : col;
+}
+
+inline int circular(int a, int b) { return std::min((a - b + 64) % 64, (b - a + 64) % 64); }
+
+// One column compared with the exact hit of the ray it means to cast.
+struct ColumnCheck {
+    bool exact_hit = false, variant_hit = false;
+    bool style_ok = true;        // same style, or the other of a tie at a grid corner
+    bool strict_style = true;    // same style, no tie allowance
+    bool see_through = false;    // exact hits, the variant hits nothing or a farther wall
+    double exact_perp = 0, raw = 0, dist_err = 0;   // before the clamps
+    double clamped_err = 0;      // |clamped distance - clamped exact|
+    int tex_err = 0, height_err = 0;
+};
+
+inline ColumnCheck check_column(Precision p, const World &w, int x, int y, int pov, int i, const View &v,
+                                const i32 *raw, const HeightTables &ht)
+{
+    ColumnCheck c;
+    double th = intended(p, w, pov, i);
+    Exact e = exact(w, x, y, th);
+    const Column &col = v.col[i];
+    c.exact_hit = e.style != 0;
+    c.variant_hit = col.style != 0;
+    double cosoff = std::cos(th - pov * M_PI / 720.0);
+    c.exact_perp = e.length * cosoff;
+    c.raw = raw[i];
+    if (!c.exact_hit) {
+        c.style_ok = c.strict_style = !c.variant_hit;
+        return c;
+    }
+    bool tie = e.other_length >= 0 && std::fabs(e.other_length - e.length) < 1e-3 * e.length + 0.5;
+    c.strict_style = col.style == e.style;
+    c.style_ok = c.strict_style || (tie && col.style == e.other_style);
+    c.see_through = !c.variant_hit || (!c.style_ok && raw[i] > c.exact_perp + 0.01 * c.exact_perp + 1.5);
+    if (!c.variant_hit) return c;
+    c.dist_err = std::fabs(raw[i] - c.exact_perp);
+    int ex = (int)std::lround(c.exact_perp);
+    ex = ex < MIN_DISTANCE ? MIN_DISTANCE : ex >= MAX_DISTANCE ? MAX_DISTANCE - 1 : ex;
+    c.clamped_err = std::fabs((double)col.distance - ex);
+    c.height_err = std::abs(ht.height[col.distance] - ht.height[ex]);
+    if (c.strict_style) c.tex_err = circular(col.texcol, texcol_of(e, th));
+    return c;
+}
+
+}  // namespace acc
