@@ -47,6 +47,12 @@ dos_executable(NAME RAYCASTR.EXE
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
     ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/draw.asm asm/present.asm)
+# BLITTEST.EXE, as the seed shipped: block-move rates into system and video
+# memory (docs/performance.md).
+dos_executable(NAME BLITTEST.EXE
+    SOURCES tools/blittest/blittest.cpp src/dos/platform.cpp src/text.cpp src/rtlib.cpp
+    NOBUILTIN src/dos/rt.cpp
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/blittest.asm)
 include(cmake/dist.cmake)              # `dist`: build/RAYCASTR.ZIP
 
 # ---- tests -----------------------------------------------------------------

@@ -24,11 +24,12 @@ list(REMOVE_ITEM DOS_FLOAT_CXXFLAGS -mno-80387)
 # dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>] [FLOAT <cpp...>])
 function(dos_executable)
   cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN;FLOAT" ${ARGN})
+  file(MAKE_DIRECTORY ${DOS_OBJ_DIR}/${D_NAME}.obj)          # objects per EXE
   set(objs)
   foreach(src IN LISTS D_SOURCES D_NOBUILTIN D_FLOAT)
     file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/${src})
     string(REPLACE "/" "_" tag ${rel})
-    set(obj ${DOS_OBJ_DIR}/${tag}.o)
+    set(obj ${DOS_OBJ_DIR}/${D_NAME}.obj/${tag}.o)
     set(extra)
     set(flags ${DOS_CXXFLAGS})
     if(src IN_LIST D_NOBUILTIN)
@@ -47,7 +48,7 @@ function(dos_executable)
   endforeach()
   foreach(src IN LISTS D_ASM)
     get_filename_component(base ${src} NAME_WE)
-    set(obj ${DOS_OBJ_DIR}/asm_${base}.o)
+    set(obj ${DOS_OBJ_DIR}/${D_NAME}.obj/asm_${base}.o)
     add_custom_command(OUTPUT ${obj}
       COMMAND ${NASM} -t -f elf32 -w+all -Werror -I${CMAKE_SOURCE_DIR}/asm/
               -MD ${obj}.d ${CMAKE_SOURCE_DIR}/${src} -o ${obj}
