@@ -1,65 +1,104 @@
-; draw.asm -- the 386 versions of draw_slice and fill_floor_ceiling
+; draw.asm -- the 386 versions of draw_walls and fill_floor_ceiling
 ; (src/draw.cpp), bit-exact to the C++.  The frame is in GS (FRAME), the
 ; texture column in FS (AUX), as src/seg.h binds them.
 BITS 16
 CPU 386
 
-global asm_draw_slice, asm_fill_floor_ceiling
+global asm_draw_walls, asm_fill_floor_ceiling, asm_copy_far, asm_scalers
 
 VIEW_W  equ 240                         ; ScreenBuffer stride
 VIEW_H  equ 120                         ; the most rows a slice can have
-BLOCK   equ 11                          ; bytes of one unrolled pixel block
+COL_SIZE equ 6                          ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle}
+TEX_BYTES equ 4096                      ; one 64 x 64 texture
+
+MAX_HEIGHT equ 1024
+
+section .bss
+asm_scalers: resd MAX_HEIGHT+1          ; u32 asm_scalers[rows]: far (offset, segment) of each scaler
+wend:   resw 1                          ; &v->col[VIEW_W]
 
 section .text
-; extern "C" void asm_draw_slice(u8 FRAME *dst, const u8 AUX *texcol,
-;                                i32 rows, fix16_16 offset, fix16_16 step)
-; rows <= VIEW_H (draw_column clips taller slices).
-;
-; The 16.16 offset is kept rotated, EBX = fraction:integer, so BX is the
-; texel index with no shift.  The fraction half runs one step ahead: its
-; carry out of bit 31 (CF) is the integer carry of the *next* pixel, which
-; ADC adds in together with the integer step.  Each pixel is then one
-; load, one store and one ADC: a jump into a run of VIEW_H such blocks.
-asm_draw_slice:
+; extern "C" void asm_draw_walls(const View *v, const i16 *height,
+;                                const u8 AUX *textures, u8 FRAME *screen)
+; draw_walls (src/draw.cpp): every column's slice.  asm_scalers[rows] is the
+; far address of the compiled scaler for a slice of that height (see
+; src/dos/asm_routines.cpp, which generates them into DOS-allocated code
+; segments): with fs:si = the texture column and gs:di = screen + i it
+; stores the slice's rows, clipped and centred, texel (offset + r * step)
+; >> 16 loaded only when it changes -- about one instruction a pixel --
+; and returns with RETF; it changes al only.
+asm_draw_walls:
+        push    ebp
         push    ebx
         push    esi
         push    edi
-        mov     ecx,[esp+12+12]         ; ecx = rows
-        test    ecx,ecx                 ; for (; rows > 0; ...)
-        jle     @@done
-        mov     di,[esp+12+4]           ; di = dst
-        mov     si,[esp+12+8]           ; si = texcol
-        mov     ebx,[esp+12+16]         ; ebx = offset
-        rol     ebx,16                  ; ebx = frac:int (bx = offset >> 16)
-        mov     edx,[esp+12+20]         ; edx = step
-        rol     edx,16                  ; edx = step frac:int
-        imul    ax,cx,VIEW_W            ; ax = rows * VIEW_W
-        add     di,ax                   ; di = dst - (VIEW_H + 1 - rows) * VIEW_W:
-        sub     di,(VIEW_H+1)*VIEW_W    ;   block j stores at di + (j+1) * VIEW_W
-        imul    cx,cx,BLOCK             ; cx = entry = run_end - rows * BLOCK
-        neg     cx
-        add     cx,@@run_end
-        mov     eax,edx                 ; eax = step fraction << 16
-        xor     ax,ax
-        add     ebx,eax                 ; fraction one step ahead, CF = its carry
-        jmp     cx                      ; draw the last `rows` blocks
-; register map of the run:
-;   ebx = (frac of offset + step) : (offset >> 16)   bx = texel index
-;   edx = step frac : step int    CF = carry into the next index
-;   fs:si = texcol                gs:di = dst biased by the entry block
-;   al = texel
-@@run:
-%assign j 0
-%rep VIEW_H
-        mov     al,[fs:si+bx]           ; al = texcol[offset >> 16]
-        mov     [gs:di+(j+1)*VIEW_W],al ; *dst = al (disp16 in every block)
-        adc     ebx,edx                 ; offset += step (carry from the fraction)
-%assign j j+1
-%endrep
-@@run_end:
-@@done: pop     edi
+        mov     bx,[esp+16+4]           ; bx = &v->col[0]
+        mov     cx,[esp+16+8]           ; cx = height (the table)
+        mov     dx,[esp+16+12]          ; dx = textures - TEX_BYTES (style 1 at 0)
+        sub     dx,TEX_BYTES
+        mov     di,[esp+16+16]          ; di = screen + i, i = 0
+        lea     ax,[bx+VIEW_W*COL_SIZE] ; wend = &v->col[VIEW_W]
+        mov     [wend],ax
+; register map of the column loop:
+;   ds:bx = &v->col[i]    cx = height    dx = textures - 4096
+;   gs:di = screen + i    fs:si = texture column    bp = rows * 4
+@@col:  mov     bp,[bx+2]               ; bp = &height[c.distance]
+        add     bp,bp
+        add     bp,cx
+        mov     bp,[bp]                 ; bp = rows = height[c.distance]
+        shl     bp,2                    ; bp = rows * 4 (index into scalers)
+        mov     ah,[bx]                 ; ah = c.style
+        test    ah,ah                   ; !c.style: nothing hit, drawn as void
+        jz      short @@void
+        shl     ah,4                    ; ax = style * 4096 (al: any, cleared below)
+        movzx   si,byte [bx+1]          ; si = c.texcol * 64
+        shl     si,6
+        mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
+        add     si,ax
+        add     si,dx
+        call    far [bp+asm_scalers]    ; asm_scalers[rows](): the slice (ss = ds)
+@@next: inc     di                      ; ++i
+        add     bx,COL_SIZE
+        cmp     bx,[wend]               ; i < VIEW_W
+        jne     @@col
+        pop     edi
         pop     esi
         pop     ebx
+        pop     ebp
+        o32 ret
+; void: rows = height[d], clipped to VIEW_H, centred, all 0
+@@void: shr     bp,2                    ; bp = rows
+        mov     ax,VIEW_H               ; top = (VIEW_H - rows) >> 1
+        sub     ax,bp
+        sar     ax,1
+        jns     short @@vtop            ; top < 0: rows = VIEW_H, top = 0
+        xor     ax,ax
+        mov     bp,VIEW_H
+@@vtop: imul    si,ax,VIEW_W            ; si = screen + top * VIEW_W + i
+        add     si,di
+        test    bp,bp                   ; for (r = top; r < top + rows; ++r)
+        jz      short @@next
+@@vrow: mov     byte [gs:si],0          ;   screen[r * VIEW_W + i] = 0
+        add     si,VIEW_W
+        dec     bp
+        jnz     short @@vrow
+        jmp     short @@next
+
+; extern "C" void asm_copy_far(u16 seg, u16 off, const u8 *src, u16 n)
+; seg:off[0..n) = src[0..n): puts generated code into its segment.
+asm_copy_far:
+        push    esi
+        push    edi
+        push    es
+        mov     es,[esp+10+4]           ; es:di = seg:off
+        mov     di,[esp+10+8]
+        mov     si,[esp+10+12]          ; ds:si = src
+        mov     cx,[esp+10+16]          ; cx = n
+        cld
+        rep movsb                       ; *di++ = *si++
+        pop     es
+        pop     edi
+        pop     esi
         o32 ret
 
 ; extern "C" void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top,

@@ -52,7 +52,7 @@ static void draw_column(const Column &c, int i, const HeightTables *h, const u8 
         return;
     }
     const u8 AUX *tex = textures + (u32)(c.style - 1) * TEXTURE_BYTES + c.texcol * TEX;
-    active_routines->draw_slice(screen + top * VIEW_W + i, tex, rows, offset, step);
+    draw_slice(screen + top * VIEW_W + i, tex, rows, offset, step);
 }
 
 void draw_fill(const View *v, const HeightTables *h, u8 FRAME *screen, u8 ceiling, u8 floor)

@@ -124,7 +124,7 @@ void render_frame(Engine *e)
     u8 FRAME *screen = frame_ptr<u8>(e->frame);
     draw_fill(&e->view, &e->heights, screen, e->scene.ceiling_color, e->scene.floor_color);
     e->times.fill += lap(&t);
-    draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    active_routines->draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
     e->times.walls += lap(&t);
 }
 

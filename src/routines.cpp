@@ -3,5 +3,5 @@
 #include "draw.h"
 #include "present.h"
 
-const Routines CPP_ROUTINES = {gen_view, draw_slice, fill_floor_ceiling, blit};
+const Routines CPP_ROUTINES = {gen_view, draw_walls, fill_floor_ceiling, blit};
 const Routines *active_routines = &FAST_ROUTINES;

@@ -6,10 +6,11 @@
 // /C points it at the C++ set and /SELFTEST runs both side by side.
 #pragma once
 #include "cast.h"
+#include "tables.h"
 
 struct Routines {
     void (*gen_view)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
-    void (*draw_slice)(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step);
+    void (*draw_walls)(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen);
     void (*fill_floor_ceiling)(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
 };

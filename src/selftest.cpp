@@ -104,6 +104,42 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     if (has_face) frame_check(r, e->pov, "face blit", differ(face, FACE_W, face_view, SCREEN_W, FACE_W, FACE_H));
     ++r->frames;
 }
+
+// A test pattern under the slices, so that both sets draw over the same bytes.
+void pattern(u8 FRAME *screen)
+{
+    for (u32 i = 0; i < SCREEN_BYTES; ++i) screen[i] = (u8)(i * 7 + (i >> 8));
+}
+
+// draw_walls alone over a synthetic View whose columns run through
+// distances k * VIEW_W .. k * VIEW_W + 239 (so k = 0..8 draw every slice
+// height the table holds, clipped ones included), every style (0: void)
+// and many texture columns; ref's ScreenBuffer is kept in video memory.
+void walls_case(Engine *e, const Routines &ref, const Routines &test, int k, SelftestResult *r)
+{
+    for (int i = 0; i < VIEW_W; ++i) {
+        i32 d = k * VIEW_W + i;
+        e->view.col[i] = Column{(u8)((i + k) % (STYLES + 1)), (u8)((i * 7 + k) % TEX),
+                                (u16)(d > MAX_DISTANCE ? MAX_DISTANCE : d), (i16)i};
+    }
+    Far video = plat::video_mem();
+    u8 FRAME *screen = frame_ptr<u8>(e->frame);
+    u8 AUX *view = aux_ptr<u8>(video) + VIEW_Y * SCREEN_W + VIEW_X;
+    plat::bind_frame(e->frame);
+    plat::bind_aux(e->textures);
+    pattern(screen);
+    ref.draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    plat::bind_aux(video);
+    ref.blit(screen, VIEW_W, view, VIEW_W, VIEW_H);
+    plat::bind_aux(e->textures);
+    pattern(screen);
+    test.draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    plat::bind_aux(video);
+    Text what;
+    what.str("walls ").num(k).str(" scale ").num(e->heights.height_scale);
+    frame_check(r, e->pov, what.c_str(), differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
+    ++r->frames;
+}
 }  // namespace
 
 void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
@@ -132,6 +168,13 @@ void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int c
         e->face = n % FACE_FRAMES;
         frame_case(e, ref, test, r);
     }
+    i32 scale = e->heights.height_scale;
+    const i32 scales[] = {scale, HEIGHT_SCALE_MAX, HEIGHT_SCALE_MIN};
+    for (i32 s : scales) {
+        build_heights(&e->heights, s);
+        for (int k = 0; k * VIEW_W <= MAX_DISTANCE; ++k) walls_case(e, ref, test, k, r);
+    }
+    build_heights(&e->heights, scale);
     e->pov = start;
     active_routines = was;
 }

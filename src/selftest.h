@@ -21,7 +21,9 @@ struct SelftestResult {
 void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, SelftestResult *r);
 
 // `count` frames from POVs spread over the scene's open cells; each is
-// drawn and presented by ref, then by test.  Needs video memory (mode 13h in
+// drawn and presented by ref, then by test.  Then 27 draw_walls frames over
+// synthetic Views with every slice height, at the scene's, the largest and
+// the smallest height scale (it is restored).  Needs video memory (mode 13h in
 // DOS); leaves active_routines as it found it.
 void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r);
 

@@ -4,4 +4,4 @@
 #include "../draw.h"
 #include "../present.h"
 
-const Routines FAST_ROUTINES = {gen_view, draw_slice, fill_floor_ceiling, blit};
+const Routines FAST_ROUTINES = {gen_view, draw_walls, fill_floor_ceiling, blit};

@@ -15,7 +15,7 @@ struct Loaded {
     {
         Text err;
         std::string path = std::string(RC_SOURCE_DIR) + "/data/DEMO.SCN";
-        EXPECT_TRUE(engine_load(e.get(), path.c_str(), &err)) << err.c_str();
+        EXPECT_EQ(engine_load(e.get(), path.c_str(), &err), EXIT_OK) << err.c_str();
     }
     ~Loaded() { engine_free(e.get()); }
 };
@@ -34,11 +34,13 @@ void bad_farthest(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, V
     v->farthest += 1;
 }
 
-// One wrong pixel at the top of every slice of an odd number of rows.
-void bad_draw_slice(u8 *dst, const u8 *texcol, i32 rows, fix16_16 offset, fix16_16 step)
+// One wrong pixel at the top of column 100's slice when it has an odd
+// number of rows.
+void bad_draw_walls(const View *v, const HeightTables *h, const u8 *textures, u8 *screen)
 {
-    draw_slice(dst, texcol, rows, offset, step);
-    if (rows & 1) dst[0] ^= 1;
+    draw_walls(v, h, textures, screen);
+    i32 rows = h->height[v->col[100].distance];
+    if (rows & 1 && rows < VIEW_H) screen[(VIEW_H - rows) / 2 * VIEW_W + 100] ^= 1;
 }
 
 // Drops the last byte of each row of the face.
@@ -54,9 +56,9 @@ TEST(Selftest, ReferenceAgainstItselfFindsNothing)
     selftest_rays(l.e.get(), CPP_ROUTINES, CPP_ROUTINES, &r);
     selftest_frames(l.e.get(), CPP_ROUTINES, CPP_ROUTINES, 50, &r);
     EXPECT_GE(r.rays, 10000u);
-    EXPECT_EQ(r.frames, 50u);
+    EXPECT_EQ(r.frames, 77u);                       // 50 + 3 x 9 draw_walls frames
     EXPECT_EQ(r.mismatches, 0u);
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 50 frames, 0 mismatches\n");
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 77 frames, 0 mismatches\n");
 }
 
 TEST(Selftest, CatchesAWrongGenView)
@@ -95,14 +97,29 @@ TEST(Selftest, CatchesAWrongBlit)
     EXPECT_EQ(active_routines, &FAST_ROUTINES);       // left as it was
 }
 
-TEST(Selftest, CatchesAWrongSliceAlone)
+TEST(Selftest, CatchesWrongWallsAlone)
 {
     Loaded l;
     Routines bad = CPP_ROUTINES;
-    bad.draw_slice = bad_draw_slice;
+    bad.draw_walls = bad_draw_walls;
     SelftestResult r;
     selftest_frames(l.e.get(), CPP_ROUTINES, bad, 60, &r);
     EXPECT_GT(r.mismatches, 0u);
     EXPECT_NE(std::string(r.first.c_str()).find(": draw, "), std::string::npos) << r.first.c_str();
+    EXPECT_EQ(std::string(r.first.c_str()).find(": view, "), std::string::npos) << r.first.c_str();
+}
+
+TEST(Selftest, WallsFramesCatchAWrongSlice)
+{
+    Loaded l;
+    Routines bad = CPP_ROUTINES;
+    bad.draw_walls = bad_draw_walls;
+    SelftestResult r;
+    selftest_frames(l.e.get(), CPP_ROUTINES, bad, 0, &r);
+    EXPECT_EQ(r.frames, 27u);
+    EXPECT_GT(r.mismatches, 0u);
+    EXPECT_NE(std::string(r.first.c_str()).find(": walls 1 scale 10000, 1 bytes differ"), std::string::npos)
+        << r.first.c_str();
+    EXPECT_EQ(l.e->heights.height_scale, 10000);    // restored
 }
 }  // namespace
