@@ -80,19 +80,27 @@ bool alloc_segments(Engine *e, Text *err)
 }
 }  // namespace
 
-bool engine_load(Engine *e, const char *scene_file, Text *err)
+ExitCode engine_load(Engine *e, const char *scene_file, Text *err)
 {
-    if (!scene_load(scene_file, &e->scene, err) || !alloc_segments(e, err)) return false;
+    Text why;
+    if (!scene_load(scene_file, &e->scene, &why)) {
+        err->str("RAYCASTR: ").str(why.c_str());
+        return EXIT_DATA;
+    }
+    if (!alloc_segments(e, err)) return EXIT_MEMORY;
     bool have_palette = false;
-    if (!load_textures(e, scene_file, &have_palette, err)) return false;
-    if ((e->scene.effects & FX_FACE) && !load_faces(e, scene_file, &have_palette, err)) return false;
-    if (!have_palette) return fail(err, scene_file, "no texture gives a palette");
+    if (!load_textures(e, scene_file, &have_palette, err)) return EXIT_DATA;
+    if ((e->scene.effects & FX_FACE) && !load_faces(e, scene_file, &have_palette, err)) return EXIT_DATA;
+    if (!have_palette) {
+        fail(err, scene_file, "no texture gives a palette");
+        return EXIT_DATA;
+    }
     build_walls(e->scene.cells, &e->walls);
     build_heights(&e->heights, HEIGHT_SCALE_DEFAULT);
     plat::bind_aux(e->trig);
     build_trig(aux_ptr<TrigTables>(e->trig));
     e->pov = Pov{e->scene.start_x << 16, e->scene.start_y << 16, e->scene.start_angle};
-    return true;
+    return EXIT_OK;
 }
 
 void engine_free(Engine *e)

@@ -2,6 +2,7 @@
 // frame pipeline: cast (GenView) -> draw (DrawFrame) -> present.
 #pragma once
 #include "cast.h"
+#include "exitcode.h"
 #include "move.h"
 #include "scene.h"
 #include "text.h"
@@ -20,14 +21,16 @@ struct Engine {
     u8 palette[768];            // 8-bit RGB as in the PCX files
     Far trig, textures, frame;  // far segments (see seg.h)
     int face = 0;               // face frame shown, 0..4
+    int shown_face = -1;        // face frame on the screen now (-1: none or unknown)
     StageTimes times = {};      // accumulated by render_frame / present_frame
     u8 precision = 0;           // /P: which GenView (variants.h; 0 = seed)
     Far fine = {0, 0};          // /P:fine's tables (variants.h), else unallocated
 };
 
 // Loads the scene and its textures and faces, builds the tables.  On error
-// returns false with a one-line message naming the file in *err.
-bool engine_load(Engine *e, const char *scene_path, Text *err);
+// returns EXIT_DATA or EXIT_MEMORY with a one-line message naming the file
+// in *err.
+ExitCode engine_load(Engine *e, const char *scene_path, Text *err);
 void engine_free(Engine *e);
 
 void render_frame(Engine *e);              // cast + draw into ScreenBuffer

@@ -2,6 +2,7 @@
 // interactive frame loop (the seed's EventLoop) and the report.
 #include "game.h"
 #include "engine.h"
+#include "exitcode.h"
 #include "keys.h"
 #include "options.h"
 #include "platform.h"
@@ -29,7 +30,7 @@ void say(const Text &t) { plat::con_write(t.c_str(), t.size()); }
 void start_video(Engine *e)
 {
     Text t;
-    if (!plat::video_open()) quit(t.str("RAYCASTR needs a VGA (mode 13h)."), 3);
+    if (!plat::video_open()) quit(t.str("RAYCASTR needs a VGA (mode 13h)."), EXIT_NO_VGA);
     u8 dac[768];
     for (int i = 0; i < 768; ++i) dac[i] = e->palette[i] >> 2;   // 8-bit -> 6-bit DAC
     plat::set_palette(dac);
@@ -43,8 +44,8 @@ int batch(Engine *e, const Options &o)
     present_screen(e);
     Text t;
     const char *why = o.shot ? save_screen_pcx(e, o.shot) : nullptr;
-    if (why) quit(t.str("RAYCASTR: ").str(o.shot).str(": ").str(why), 4);
-    if (o.view && !write_view_text(e, o.view)) quit(t.str("RAYCASTR: ").str(o.view).str(": cannot be written"), 4);
+    if (why) quit(t.str("RAYCASTR: ").str(o.shot).str(": ").str(why), EXIT_WRITE);
+    if (o.view && !write_view_text(e, o.view)) quit(t.str("RAYCASTR: ").str(o.view).str(": cannot be written"), EXIT_WRITE);
     plat::video_close();
     return 0;
 }
@@ -112,7 +113,7 @@ void numbered(char *name, const char *prefix, u32 n, int digits)
 void save_or_quit(Engine *e, const char *name)
 {
     const char *why = save_screen_pcx(e, name);
-    if (why) quit(Text().str("RAYCASTR: ").str(name).str(": ").str(why), 4);
+    if (why) quit(Text().str("RAYCASTR: ").str(name).str(": ").str(why), EXIT_WRITE);
 }
 
 // F12: the screen as the next free RAYSHnnn.PCX, as DOS games did.
@@ -145,12 +146,12 @@ struct Session {
             i32 hs;
             const char *why = player.open(o.play, &e->pov, &hs);
             if (!why && cell_at(e->scene.cells, e->pov.x >> 16, e->pov.y >> 16)) why = "starts inside a wall";
-            if (why) quit(t.str("RAYCASTR: ").str(o.play).str(": ").str(why), 2);
+            if (why) quit(t.str("RAYCASTR: ").str(o.play).str(": ").str(why), EXIT_DATA);
             build_heights(&e->heights, hs);
         }
         if (o.record && recorder.create(o.record, e->pov, e->heights.height_scale) < 0)
-            quit(t.str("RAYCASTR: ").str(o.record).str(": cannot be created"), 4);
-        if (o.log && log.create(o.log) < 0) quit(t.str("RAYCASTR: ").str(o.log).str(": cannot be created"), 4);
+            quit(t.str("RAYCASTR: ").str(o.record).str(": cannot be created"), EXIT_WRITE);
+        if (o.log && log.create(o.log) < 0) quit(t.str("RAYCASTR: ").str(o.log).str(": cannot be created"), EXIT_WRITE);
         last_tick = plat::ticks();
     }
 
@@ -174,8 +175,8 @@ struct Session {
     void close()
     {
         Text t;
-        if (o.record && !recorder.close()) quit(t.str("RAYCASTR: ").str(o.record).str(": write failed"), 4);
-        if (o.log && !log.close()) quit(t.str("RAYCASTR: ").str(o.log).str(": write failed"), 4);
+        if (o.record && !recorder.close()) quit(t.str("RAYCASTR: ").str(o.record).str(": write failed"), EXIT_WRITE);
+        if (o.log && !log.close()) quit(t.str("RAYCASTR: ").str(o.log).str(": write failed"), EXIT_WRITE);
     }
 };
 
@@ -193,7 +194,7 @@ Stats event_loop(Engine *e, Session *s)
     u32 start = plat::ticks();
     FrameInput in;
     while (!plat::key_hit(key::ESC) && (i32)st.frames != s->o.frames && s->next(st.frames, &in)) {
-        if (plat::break_requested()) quit(Text().str("RAYCASTR: stopped by Ctrl-Break"), 2);
+        if (plat::break_requested()) quit(Text().str("RAYCASTR: stopped by Ctrl-Break"), EXIT_BREAK);
         move(e, in);
         change_height(e, in.presses);
         s->game_ticks += in.ticks;
@@ -241,23 +242,32 @@ void report(const Stats &s, const Engine &e, bool stages)
     stage_line("  Walls:", st.walls, total, s.frames);
     stage_line("Present:", st.present, total, s.frames);
 }
+// /RESERVE:kb (for tests): take that much DOS memory first, in 64 KB blocks
+// held to the end, so that the out-of-memory paths can be seen.
+void reserve_memory(i32 kb)
+{
+    for (Far f; kb > 0; kb -= 64)
+        if (!plat::far_alloc(kb >= 64 ? 0x10000 : (u32)kb * 1024, &f)) return;
+}
 }  // namespace
 
 int game_main(int argc, const char **argv)
 {
     Options o;
     Text err;
-    if (!parse_options(argc, argv, &o, &err)) quit(err, 1);
+    if (!parse_options(argc, argv, &o, &err)) quit(err, EXIT_USAGE);
     if (o.cpp) active_routines = &CPP_ROUTINES;
     if (o.help) {
         plat::con_write(HELP_TEXT, str_len(HELP_TEXT));
         return 0;
     }
-    if (!engine_load(&engine, o.scene ? o.scene : DEFAULT_SCENE, &err)) quit(err, 2);
-    if (!variant_prepare(&engine, (Precision)o.precision, &err)) quit(err, 2);
+    reserve_memory(o.reserve_kb);
+    ExitCode loaded = engine_load(&engine, o.scene ? o.scene : DEFAULT_SCENE, &err);
+    if (loaded != EXIT_OK) quit(err, loaded);
+    if (!variant_prepare(&engine, (Precision)o.precision, &err)) quit(err, EXIT_DATA);
     if (o.has_pov) {
         if (cell_at(engine.scene.cells, o.pov_x, o.pov_y))
-            quit(err.str("RAYCASTR: /POV is inside a wall"), 1);
+            quit(err.str("RAYCASTR: /POV is inside a wall"), EXIT_USAGE);
         engine.pov = Pov{o.pov_x << 16, o.pov_y << 16, o.pov_angle};
     }
     if (o.selftest) return selftest(&engine);

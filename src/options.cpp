@@ -17,6 +17,7 @@ const char HELP_TEXT[] =
     "  /PLAY:file      play a recording back (ESC stops it)\n"
     "  /DUMP:n         with /PLAY or /BENCH: save every n-th frame as Dnnnnnn.PCX\n"
     "  /LOG:file       write the position of every frame\n"
+    "  /RESERVE:kb     (tests) hold kb of DOS memory before loading\n"
     "  /P:name         cast with variant seed (default), fine, dda or float\n"
     "  /?              this list\n"
     "Keys: arrows move and turn, + and - change the wall height, F12 saves the\n"
@@ -61,6 +62,7 @@ static bool option(const char *a, Options *o)
     if (starts_nocase(a, "/LOG:")) return file_arg(a + 5, &o->log);
     if (starts_nocase(a, "/FRAMES:")) return count(a + 8, &o->frames, 0);
     if (starts_nocase(a, "/DUMP:")) return count(a + 6, &o->dump, 1);
+    if (starts_nocase(a, "/RESERVE:")) return count(a + 9, &o->reserve_kb, 1);
     if (starts_nocase(a, "/P:")) {
         Precision p;
         if (!precision_by_name(a + 3, &p)) return false;
@@ -72,7 +74,7 @@ static bool option(const char *a, Options *o)
 
 static bool known(const char *a)
 {
-    static const char *const names[] = {"/POV:", "/SHOT:", "/VIEW:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:", "/P:"};
+    static const char *const names[] = {"/POV:", "/SHOT:", "/VIEW:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:", "/RESERVE:", "/P:"};
     for (const char *n : names)
         if (starts_nocase(a, n)) return true;
     return false;

@@ -18,6 +18,7 @@ struct Options {
     const char *play = nullptr;       // /PLAY:file: play a recording back
     i32 dump = 0;                     // /DUMP:n: every n-th frame as Dnnnnn.PCX
     const char *log = nullptr;        // /LOG:file: the POV of every frame
+    i32 reserve_kb = 0;               // /RESERVE:kb: hold DOS memory first (tests)
     u8 precision = 0;                 // /P:name: the GenView variant (variants.h)
 };
 

@@ -5,8 +5,8 @@
 // missing file), a key typed at a program reading int 16h arrives (int 9 was
 // given back) and the screen is in text mode again.
 "use strict";
-const { harness, paths, test } = require("./common");
-const { expectRefusal } = require("./refusal");
+const { test } = require("./common");
+const { expectRefusal, keyAfter } = require("./refusal");
 
 const LONG = `DATA\\${"X".repeat(70)}.SCN`;
 const CASES = [
@@ -20,24 +20,6 @@ const CASES = [
   { arg: LONG, why: /unexpected argument/ },
   { arg: `/SHOT:${"Y".repeat(70)}.PCX`, why: /bad value in/ },
 ];
-
-// KEY.COM: prints "KEY?", reads one key through int 16h, prints "GOT:" and it.
-//   mov ah,9 / mov dx,prompt / int 21h / xor ah,ah / int 16h / mov [got+4],al
-//   mov ah,9 / mov dx,got / int 21h / mov ax,4C00h / int 21h
-//   prompt db "KEY?",13,10,"$" / got db "GOT:?",13,10,"$"
-const KEY_COM = Buffer.from("b409ba1a01cd2130e4cd16a22501b409ba2101cd21b8004ccd21" +
-  "4b45593f0d0a24474f543a3f0d0a24", "hex");
-
-async function keyAfter(check, label, args, level) {
-  const r = await harness.run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true,
-    files: [{ path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
-    keys: [{ waitFor: "KEY?" }, { hold: "K", ms: 100 }] });
-  const shot = r.shots.at(-1);
-  check(r.errorlevel === level, `${label}: errorlevel ${r.errorlevel} = ${level}`);
-  check(harness.cleanText(r.raw).includes("GOT:k"), `${label}: a key typed afterwards reached int 16h`);
-  check(shot.width === 720, `${label}: text mode at the end (${shot.width}x${shot.height})`);
-  return r;
-}
 
 test("badargs", async (check) => {
   for (const c of CASES)

@@ -27,4 +27,23 @@ async function expectRefusal(check, { label, args, files = [], names, why, level
   return r;
 }
 
-module.exports = { dataFile, expectRefusal };
+// KEY.COM: prints "KEY?", reads one key through int 16h, prints "GOT:" and it.
+//   mov ah,9 / mov dx,prompt / int 21h / xor ah,ah / int 16h / mov [got+4],al
+//   mov ah,9 / mov dx,got / int 21h / mov ax,4C00h / int 21h
+//   prompt db "KEY?",13,10,"$" / got db "GOT:?",13,10,"$"
+const KEY_COM = Buffer.from("b409ba1a01cd2130e4cd16a22501b409ba2101cd21b8004ccd21" +
+  "4b45593f0d0a24474f543a3f0d0a24", "hex");
+
+// `before`: key steps played while RAYCASTR runs (e.g. Ctrl-Break).
+async function keyAfter(check, label, args, level, before = []) {
+  const r = await harness.run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true,
+    files: [{ path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
+    keys: [...before, { waitFor: "KEY?" }, { hold: "K", ms: 100 }] });
+  const shot = r.shots.at(-1);
+  check(r.errorlevel === level, `${label}: errorlevel ${r.errorlevel} = ${level}`);
+  check(harness.cleanText(r.raw).includes("GOT:k"), `${label}: a key typed afterwards reached int 16h`);
+  check(shot.width === 720, `${label}: text mode at the end (${shot.width}x${shot.height})`);
+  return r;
+}
+
+module.exports = { dataFile, expectRefusal, keyAfter };

@@ -52,7 +52,7 @@ int main(int argc, char **argv)
     if (argc != 6) { fprintf(stderr, "usage: stages SCENE X Y DEG OUTDIR\n"); return 2; }
     static Engine e;
     Text err;
-    if (!engine_load(&e, argv[1], &err)) { fprintf(stderr, "%s\n", err.c_str()); return 1; }
+    if (engine_load(&e, argv[1], &err) != EXIT_OK) { fprintf(stderr, "%s\n", err.c_str()); return 1; }
     e.pov = Pov{atoi(argv[2]) << 16, atoi(argv[3]) << 16, (i32)std::lround(atof(argv[4]) * DEG) % ANGLES};
     if (cell_at(e.scene.cells, e.pov.x >> 16, e.pov.y >> 16)) { fprintf(stderr, "POV inside a wall\n"); return 1; }
     std::string out = argv[5];
