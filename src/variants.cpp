@@ -29,6 +29,37 @@ constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;
 
 i32 abs32(i32 v) { return v < 0 ? -v : v; }
 
+// n / d for a quotient below 2^32: one 386 DIV in RAYCASTR.EXE (a u64
+// division would be a software long division, ~20 times slower).
+u32 div_64_32(u64 n, u32 d)
+{
+#if defined(RC_DOS)
+    u32 q, r;
+    __asm__("divl %4" : "=a"(q), "=d"(r) : "a"((u32)n), "d"((u32)(n >> 32)), "rm"(d));
+    return q;
+#else
+    return fitsu32(n / d);
+#endif
+}
+
+// 64 units / |r| in 16.16 (r a 16.16 direction component), capped at
+// FAR_LIMIT: |r| <= 2^9 gives at least 2^29 already.
+i32 per_cell(i32 r)
+{
+    u32 m = (u32)abs32(r);
+    return m <= (1u << 9) ? FAR_LIMIT : (i32)div_64_32((u64)1 << 38, m);
+}
+
+// units / |r| in 16.16 (units 0..64 to the first boundary), capped at
+// FAR_LIMIT; units < |r| keeps the quotient below 2^32.
+i32 first_boundary(i32 units, i32 r)
+{
+    u32 m = (u32)abs32(r);
+    if ((u32)units >= m) return FAR_LIMIT;
+    u32 q = div_64_32((u64)(u32)units << 32, m);
+    return q > (u32)FAR_LIMIT ? FAR_LIMIT : (i32)q;
+}
+
 // round(num / den * 2^frac) by binary long division (num, den < 2^63, the
 // quotient below 2^31): no FPU, no 64-bit divisor beyond what rt.cpp has.
 u32 div_round(u64 num, u64 den, int frac)
@@ -66,13 +97,20 @@ u8 walk(const u8 *map, i32 &k, fix16_16 &cross, fix16_16 step, i32 dk, i32 n)
 // The nearest quarter degree of 4 * pov + offset (+ 1/2) in fine units.
 i32 fine_to_quarter(i32 a) { return ((a + 2) >> 2) % ANGLES; }
 
-// DDA's and float's Column.angle: pov + the nearest 1/4 degree of atan.
+// DDA's and float's Column.angle: pov + the nearest 1/4 degree of atan;
+// DDA's camera factor tan 30 * (i - 119.5) / 120 in 16.16.
 i16 quarter_offset[VIEW_W];
+fix16_16 dda_camera[VIEW_W];
 bool quarter_ready = false;
 
 void build_quarter_offsets()
 {
     if (quarter_ready) return;
+    constexpr i64 TAN30_Q30 = 619925131;                 // tan 30 degrees * 2^30
+    for (int i = 0; i < VIEW_W; ++i) {
+        i64 cam = TAN30_Q30 * (2 * i - (VIEW_W - 1)) / VIEW_W;
+        dda_camera[i] = (fix16_16)((cam + (1 << 13)) >> 14);
+    }
     for (int i = VIEW_W / 2; i < VIEW_W; ++i) {
         i32 q = (atan_column(i, 8 * 360) + 1) >> 1;      // floor in 1/8 degrees -> nearest 1/4
         quarter_offset[i] = (i16)q;
@@ -200,12 +238,10 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
 void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v, i32 *raw)
 {
     build_quarter_offsets();
-    constexpr i64 TAN30_Q30 = 619925131;
     fix16_16 dir_x = (t->cosine[angle] + (1 << 13)) >> 14, dir_y = (t->sine[angle] + (1 << 13)) >> 14;
     v->farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
-        i64 cam = TAN30_Q30 * (2 * i - (VIEW_W - 1)) / VIEW_W;              // 2.30: tan30 * cameraX
-        fix16_16 cam16 = (fix16_16)((cam + (1 << 13)) >> 14);
+        fix16_16 cam16 = dda_camera[i];                                    // tan30 * cameraX
         fix16_16 rdx = fits32(dir_x - (((i64)dir_y * cam16 + 0x8000) >> 16));
         fix16_16 rdy = fits32(dir_y + (((i64)dir_x * cam16 + 0x8000) >> 16));
         i32 map_x = x >> 6, map_y = y >> 6;
@@ -213,16 +249,12 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
         // per-cell and first-boundary distances; 0 direction: never crosses
         i32 delta_x = FAR_LIMIT, delta_y = FAR_LIMIT, side_x = FAR_LIMIT, side_y = FAR_LIMIT;
         if (rdx) {
-            u64 d = ((u64)1 << 38) / (u32)abs32(rdx);                       // 64 units / |rdx|
-            u64 s = (d * (u64)(east ? (map_x + 1) * CELL - x : x - map_x * CELL)) >> 6;
-            delta_x = d > FAR_LIMIT ? FAR_LIMIT : (i32)d;
-            side_x = s > FAR_LIMIT ? FAR_LIMIT : (i32)s;
+            delta_x = per_cell(rdx);                                       // 64 units / |rdx|
+            side_x = first_boundary(east ? (map_x + 1) * CELL - x : x - map_x * CELL, rdx);
         }
         if (rdy) {
-            u64 d = ((u64)1 << 38) / (u32)abs32(rdy);
-            u64 s = (d * (u64)(south ? (map_y + 1) * CELL - y : y - map_y * CELL)) >> 6;
-            delta_y = d > FAR_LIMIT ? FAR_LIMIT : (i32)d;
-            side_y = s > FAR_LIMIT ? FAR_LIMIT : (i32)s;
+            delta_y = per_cell(rdy);
+            side_y = first_boundary(south ? (map_y + 1) * CELL - y : y - map_y * CELL, rdy);
         }
         u8 style = 0, col = 0;
         i32 perp = 0;
