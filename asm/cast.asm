@@ -53,6 +53,14 @@ hyc:    resd 1                          ; hy.cross
 lx:     resd 1                          ; XZ length (0xFFFFFFFF: none)
 ly:     resd 1                          ; YZ length (0xFFFFFFFF: none)
 far_:   resd 1                          ; farthest so far
+px16:   resd 1                          ; x << 16
+py16:   resd 1                          ; y << 16
+; per-direction ray blocks, made once a view: {i32 first = |along - pov|;
+; u16 &map[k] - dk (the walk steps first); i16 dk * boundary stride}
+xe:     resd 2                          ; XZ facing east
+xw:     resd 2                          ; XZ facing west
+ys:     resd 2                          ; YZ facing south
+yn:     resd 2                          ; YZ facing north
 wptr:   resw 1                          ; const WallMaps *w
 tptr:   resw 1                          ; const TrigTables AUX *t
 tidx:   resw 1                          ; t + a * 4: this column's table index
@@ -109,39 +117,28 @@ section .text
 ; Clobbers eax ebx ecx edx esi edi bp.
 xz_ray:
         mov     ax,[ang]                ; if (angle == 90 || angle == 270)
-        cmp     ax,ANGLE_90             ;   return {0, 0, 0}
-        je      @@none
-        cmp     ax,ANGLE_270
-        je      @@none
-        mov     ecx,[px]                ; ecx = x
-        mov     edi,ecx                 ; along = x & ~(CELL - 1)
-        and     edi,-CELL
-        mov     bp,1                    ; dk = east ? 1 : -1
+        mov     si,xe                   ;   return {0, 0, 0}
         cmp     ax,ANGLE_90             ; east = angle < 90 || angle > 270
-        jb      short @@east
+        jb      short @@go
+        je      @@none
+        mov     si,xw                   ; si = the direction's block
         cmp     ax,ANGLE_270
-        ja      short @@east
-        neg     bp
-        jmp     short @@dir
-@@east: add     edi,CELL                ;   along += CELL
-@@dir:  mov     bx,[tidx]               ; ebx = step = t->xstep_y[angle]
+        jb      short @@go
+        je      @@none
+        mov     si,xe
+@@go:   mov     eax,[si]                ; eax = first = |along - x|
+        WITHIN  @@none                  ; ecx = boundaries within reach
+        mov     bx,[tidx]               ; ebx = step = t->xstep_y[angle]
         mov     ebx,[fs:bx+XSTEP_Y]
-        mov     eax,edi                 ; eax = first = |along - x|
-        sub     eax,ecx
-        jns     short @@abs
-        neg     eax
-@@abs:  WITHIN  @@none                  ; ecx = boundaries within reach
         imul    ebx                     ; edx:eax = first * step
         shrd    eax,edx,6               ; eax = (i32)(that >> 6)
-        mov     esi,[py]                ; cross = (y << 16) + eax
-        shl     esi,16
-        add     esi,eax
+        add     eax,[py16]              ; cross = (y << 16) + eax
+        mov     di,[si+4]               ; di = &w->xwall[k] - dk, k = along >> 6
+        mov     bp,[si+6]               ; bp = dk = east ? 1 : -1
+        mov     esi,eax                 ; esi = cross
         INSIDE  @@none                  ; ecx = boundaries to look at
         sub     esi,ebx                 ; biased one step back (the loop steps first)
         mov     edx,ebx                 ; edx = step
-        sar     edi,6                   ; di = &w->xwall[k] - dk, k = along >> 6
-        add     di,[wptr]
-        sub     di,bp
         xor     al,al                   ; f = 0
 ; register map of the walk (walk<MAP_CELLS, 1>):
 ;   esi = cross (16.16 y)    edx = step    ds:di = &xwall[k]    bp = dk
@@ -174,34 +171,24 @@ yz_ray:
         mov     ax,[ang]                ; if (angle == 0 || angle == 180)
         test    ax,ax                   ;   return {0, 0, 0}
         je      @@none
-        cmp     ax,ANGLE_180
+        mov     si,ys                   ; south = 0 < angle < 180
+        cmp     ax,ANGLE_180            ; si = the direction's block
+        jb      short @@go
         je      @@none
-        mov     ecx,[py]                ; ecx = y
-        mov     edi,ecx                 ; along = y & ~(CELL - 1)
-        and     edi,-CELL
-        mov     bp,-MAP_CELLS           ; dk * MAP_CELLS = south ? 64 : -64
-        cmp     ax,ANGLE_180            ; south = 0 < angle < 180
-        jae     short @@dir
-        neg     bp
-        add     edi,CELL                ;   along += CELL
-@@dir:  mov     bx,[tidx]               ; ebx = step = t->ystep_x[angle]
+        mov     si,yn
+@@go:   mov     eax,[si]                ; eax = first = |along - y|
+        WITHIN  @@none                  ; ecx = boundaries within reach
+        mov     bx,[tidx]               ; ebx = step = t->ystep_x[angle]
         mov     ebx,[fs:bx+YSTEP_X]
-        mov     eax,edi                 ; eax = first = |along - y|
-        sub     eax,ecx
-        jns     short @@abs
-        neg     eax
-@@abs:  WITHIN  @@none                  ; ecx = boundaries within reach
         imul    ebx                     ; edx:eax = first * step
         shrd    eax,edx,6               ; eax = (i32)(that >> 6)
-        mov     esi,[px]                ; cross = (x << 16) + eax
-        shl     esi,16
-        add     esi,eax
+        add     eax,[px16]              ; cross = (x << 16) + eax
+        mov     di,[si+4]               ; di = &w->ywall[k * 64] - dk * 64 (k * 64 = along)
+        mov     bp,[si+6]               ; bp = dk * 64 = south ? 64 : -64
+        mov     esi,eax                 ; esi = cross
         INSIDE  @@none                  ; ecx = boundaries to look at
         sub     esi,ebx                 ; biased one step back (the loop steps first)
         mov     edx,ebx                 ; edx = step
-        add     di,[wptr]               ; di = &w->ywall[k * 64] - dk * 64 (= along)
-        add     di,YWALL
-        sub     di,bp
         xor     al,al                   ; f = 0
 ; register map of the walk (walk<1, MAP_CELLS>):
 ;   esi = cross (16.16 x)    edx = step    ds:di = &ywall[k * 64]
@@ -229,6 +216,8 @@ yz_ray:
 
 ; extern "C" void asm_gen_view(const WallMaps *w, const TrigTables AUX *t,
 ;                              i32 x, i32 y, i32 angle, View *v)
+; The POV is inside the map, 0 <= x, y < 4096 (as the C++, which indexes
+; the maps with it).
 asm_gen_view:
         push    ebp
         push    ebx
@@ -249,6 +238,43 @@ asm_gen_view:
         jns     short @@a0              ; if (a < 0) a += ANGLES
         add     ax,ANGLES
 @@a0:   mov     [ang],ax
+        mov     eax,[px]                ; px16 = x << 16
+        shl     eax,16
+        mov     [px16],eax
+        mov     eax,[py]                ; py16 = y << 16
+        shl     eax,16
+        mov     [py16],eax
+        mov     bx,[wptr]               ; bx = w
+        movzx   eax,byte [px]           ; eax = x & 63 (0 <= x < 4096 here: 16 bits)
+        and     al,CELL-1
+        mov     [xw],eax                ; west: first = x - (x & ~63), along = x & ~63
+        mov     cx,[px]                 ;   di = &xwall[x >> 6] + 1
+        shr     cx,6
+        add     cx,bx
+        inc     cx
+        mov     [xw+4],cx
+        mov     word [xw+6],-1          ;   dk = -1
+        neg     eax                     ; east: first = 64 - (x & 63), along + 64
+        add     eax,CELL
+        mov     [xe],eax
+        dec     cx                      ;   di = &xwall[(x >> 6) + 1] - 1
+        mov     [xe+4],cx
+        mov     word [xe+6],1           ;   dk = 1
+        movzx   eax,byte [py]           ; eax = y & 63
+        and     al,CELL-1
+        mov     [yn],eax                ; north: first = y & 63, along = y & ~63
+        mov     cx,[py]                 ;   di = &ywall[along] + 64
+        and     cx,-CELL
+        add     cx,bx
+        add     cx,YWALL+MAP_CELLS
+        mov     [yn+4],cx
+        mov     word [yn+6],-MAP_CELLS  ;   dk * 64 = -64
+        neg     eax                     ; south: first = 64 - (y & 63), along + 64
+        add     eax,CELL
+        mov     [ys],eax
+        sub     cx,MAP_CELLS            ;   di = &ywall[along + 64] - 64
+        mov     [ys+4],cx
+        mov     word [ys+6],MAP_CELLS   ;   dk * 64 = 64
         mov     ax,[esp+16+24]          ; cptr = &v->col[0]
         mov     [cptr],ax
         mov     dword [far_],0          ; farthest = 0

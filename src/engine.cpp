@@ -144,7 +144,10 @@ void present_frame(Engine *e)
     plat::bind_frame(e->frame);
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     present_view(frame, aux_ptr<u8>(video));
-    if (e->scene.effects & FX_FACE) present_face(frame + FACE_OFFSET + e->face * FACE_BYTES, aux_ptr<u8>(video));
+    if ((e->scene.effects & FX_FACE) && e->face != e->shown_face) {     // only when it changes
+        present_face(frame + FACE_OFFSET + e->face * FACE_BYTES, aux_ptr<u8>(video));
+        e->shown_face = e->face;
+    }
     e->times.present += lap(&t);
 }
 
@@ -153,6 +156,7 @@ void present_screen(Engine *e)
     Far video = plat::video_mem();
     plat::bind_aux(video);
     present_layout(aux_ptr<u8>(video));
+    e->shown_face = -1;                                         // the layout covered it
     present_frame(e);
 }
 
