@@ -10,11 +10,10 @@ VIEW_W  equ 240                         ; ScreenBuffer stride
 VIEW_H  equ 120                         ; the most rows a slice can have
 COL_SIZE equ 6                          ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle}
 TEX_BYTES equ 4096                      ; one 64 x 64 texture
-
-MAX_HEIGHT equ 1024
+TEX     equ 64                          ; texels a column
 
 section .bss
-asm_scalers: resd MAX_HEIGHT+1          ; u32 asm_scalers[rows]: far (offset, segment) of each scaler
+asm_scalers: resd VIEW_H+1              ; u32 asm_scalers[rows]: far (offset, segment) of each scaler
 wend:   resw 1                          ; &v->col[VIEW_W]
 
 section .text
@@ -26,7 +25,9 @@ section .text
 ; segments): with fs:si = the texture column and gs:di = screen + i it
 ; stores the slice's rows, clipped and centred, texel (offset + r * step)
 ; >> 16 loaded only when it changes -- about one instruction a pixel --
-; and returns with RETF; it changes al only.
+; and returns with RETF; it changes al only.  Slices taller than the view
+; (close walls) go through `clipped` below instead (3 instructions a pixel:
+; compiling them too would take another ~60 KB of memory).
 asm_draw_walls:
         push    ebp
         push    ebx
@@ -56,6 +57,8 @@ asm_draw_walls:
         mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
         add     si,ax
         add     si,dx
+        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped, not compiled
+        ja      short @@clip
         call    far [bp+asm_scalers]    ; asm_scalers[rows](): the slice (ss = ds)
 @@next: inc     di                      ; ++i
         add     bx,COL_SIZE
@@ -83,6 +86,56 @@ asm_draw_walls:
         dec     bp
         jnz     short @@vrow
         jmp     short @@next
+
+@@clip: call    clipped                 ; the slice, clipped to the view
+        jmp     short @@next
+
+; A slice taller than the view (rows = bp / 4 > VIEW_H), as draw_column +
+; draw_slice draw it: step = (TEX << 16) / rows (= scale[d], which
+; src/dos/asm_routines.cpp checks), top = (VIEW_H - rows) >> 1 < 0, texel
+; offset -top * step, VIEW_H rows.  fs:si = texture column, gs:di =
+; screen + i.  Changes eax only.
+;
+; The 16.16 offset is kept rotated, EBX = fraction:integer, so BX is the
+; texel index with no shift.  The fraction half runs one step ahead: its
+; carry out of bit 31 (CF) is the integer carry of the *next* pixel, which
+; ADC adds in together with the integer step: one load, one store and one
+; ADC a pixel.
+clipped:
+        push    ebx
+        push    edx
+        movzx   ebx,bp                  ; ebx = rows
+        shr     bx,2
+        mov     eax,TEX << 16           ; edx = step = (TEX << 16) / rows
+        xor     edx,edx
+        div     ebx
+        mov     edx,eax
+        mov     eax,ebx                 ; eax = -top = -((VIEW_H - rows) >> 1)
+        neg     eax
+        add     eax,VIEW_H
+        sar     eax,1
+        neg     eax
+        imul    eax,edx                 ; ebx = offset = -top * step
+        mov     ebx,eax
+        rol     ebx,16                  ; ebx = frac:int (bx = offset >> 16)
+        rol     edx,16                  ; edx = step frac:int
+        mov     eax,edx                 ; eax = step fraction << 16
+        xor     ax,ax
+        add     ebx,eax                 ; fraction one step ahead, CF = its carry
+; register map of the run:
+;   ebx = (frac of offset + step) : (offset >> 16)   bx = texel index
+;   edx = step frac : step int    CF = carry into the next index
+;   fs:si = texcol                gs:di = screen + i    al = texel
+%assign j 0
+%rep VIEW_H
+        mov     al,[fs:si+bx]           ; al = texcol[offset >> 16]
+        mov     [gs:di+j*VIEW_W],al     ; screen[j * VIEW_W + i] = al
+        adc     ebx,edx                 ; offset += step (carry from the fraction)
+%assign j j+1
+%endrep
+        pop     edx
+        pop     ebx
+        ret
 
 ; extern "C" void asm_copy_far(u16 seg, u16 off, const u8 *src, u16 n)
 ; seg:off[0..n) = src[0..n): puts generated code into its segment.

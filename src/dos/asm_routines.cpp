@@ -10,7 +10,7 @@ void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8
 void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
 void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
 void asm_copy_far(u16 seg, u16 off, const u8 *src, u16 n);
-extern u32 asm_scalers[MAX_HEIGHT + 1];   // far (segment << 16 | offset) of the scaler per height
+extern u32 asm_scalers[VIEW_H + 1];   // far (segment << 16 | offset) of the scaler per height
 }
 
 // The layouts asm/cast.asm and asm/draw.asm assume.
@@ -24,39 +24,29 @@ static_assert(__builtin_offsetof(TrigTables, xstep_y) == 2 * ANGLES * 4 &&
 static_assert(STYLES * TEXTURE_BYTES == 0x10000 && TEX == 64, "asm_draw_walls: texture offsets");
 
 namespace {
-// Compiled scalers (after Wolfenstein 3-D): one routine per slice height,
-// generated here into DOS-allocated code segments.  Called far with
-// fs:si = the texture column and gs:di = screen + column, the scaler for
-// height H does draw_column + draw_slice for that height with everything
-// known in advance: top = (VIEW_H - H) >> 1, clipped to the view (offset =
-// -top * step), step = scale = (TEX << 16) / H, and row r's texel
-// (offset + r * step) >> 16.  For each row it is
+// Compiled scalers (after Wolfenstein 3-D): one routine per slice height
+// 0..VIEW_H, generated here once into a DOS-allocated code segment (59 KB).
+// Called far with fs:si = the texture column and gs:di = screen + column,
+// the scaler for height H does draw_column + draw_slice for that height
+// with everything known in advance: top = (VIEW_H - H) >> 1, step = scale
+// = (TEX << 16) / H, and row r's texel (r * step) >> 16.  For each row it is
 //     64 8A 44 tt        mov al,[fs:si+tt]         only when tt changes
 //     65 88 85 dd dd     mov [gs:di+(top+r)*240],al
-// and then CB (retf).  Segment 0 holds heights 0..VIEW_H (59 KB, made
-// once); the others the clipped heights (> VIEW_H) of the current height
-// scale, made again when it changes (at most 857 bytes each).
-constexpr int SEGMENTS = 4;
-constexpr u32 SEGMENT_BYTES = 0x10000;
-Far segment[SEGMENTS];
-u32 used[SEGMENTS];
-i32 built_scale = -1;                     // the height scale asm_scalers holds
+// and then CB (retf).  Taller (clipped) slices are drawn by asm/draw.asm's
+// `clipped`.
+Far segment;
+u32 used;
+i32 checked_scale = -1;                   // the height scale last checked
 bool usable = false;                      // false: draw with the C++ draw_walls
 u8 code[VIEW_H * 5 + TEX * 4 + 1];        // one scaler being made
 
 u16 emit(i32 height)
 {
-    fix16_16 step = height ? (TEX << 16) / height : 0;
-    i32 rows = height, top = (VIEW_H - rows) >> 1;
-    fix16_16 offset = 0;
-    if (top < 0) {
-        offset = -top * step;
-        rows = VIEW_H;
-        top = 0;
-    }
+    fix16_16 step = height ? (TEX << 16) / height : 0, offset = 0;
+    i32 top = (VIEW_H - height) >> 1;
     u16 n = 0;
     i32 last = -1;
-    for (i32 r = 0; r < rows; ++r, offset += step) {
+    for (i32 r = 0; r < height; ++r, offset += step) {
         i32 t = offset >> 16;
         if (t != last) {
             code[n++] = 0x64, code[n++] = 0x8A, code[n++] = 0x44, code[n++] = (u8)t;
@@ -69,47 +59,35 @@ u16 emit(i32 height)
     return n;
 }
 
-// Makes height's scaler in the first segment from `first` with room.
-bool place(int first, i32 height)
+bool build()
 {
-    u16 n = emit(height);
-    for (int s = first; s < SEGMENTS; ++s) {
-        if (!segment[s].seg && !plat::far_alloc(SEGMENT_BYTES, &segment[s])) return false;
-        if (used[s] + n > SEGMENT_BYTES) continue;
-        asm_copy_far(segment[s].seg, (u16)used[s], code, n);
-        asm_scalers[height] = (u32)segment[s].seg << 16 | used[s];
-        used[s] += n;
-        return true;
+    u32 total = 0;
+    for (i32 rows = 0; rows <= VIEW_H; ++rows) total += emit(rows);
+    if (!plat::far_alloc(total, &segment)) return false;
+    for (i32 rows = 0; rows <= VIEW_H; ++rows) {
+        u16 n = emit(rows);
+        asm_copy_far(segment.seg, (u16)used, code, n);
+        asm_scalers[rows] = (u32)segment.seg << 16 | used;
+        used += n;
     }
-    return false;
+    return true;
 }
 
-// The scalers for h; false (draw in C++) if its steps are not the ones
-// they assume or memory runs out.
-bool build(const HeightTables *h)
+// The scalers and `clipped` assume scale[d] = (TEX << 16) / height[d].
+bool steps_as_assumed(const HeightTables *h)
 {
     for (i32 d = 0; d <= MAX_DISTANCE; ++d) {
         i32 rows = h->height[d];
         if (rows < 0 || rows > MAX_HEIGHT || h->scale[d] != (rows ? (TEX << 16) / rows : 0)) return false;
-    }
-    if (!used[0])
-        for (i32 rows = 0; rows <= VIEW_H; ++rows)
-            if (!place(0, rows)) return false;
-    for (int s = 1; s < SEGMENTS; ++s) used[s] = 0;
-    i32 last = -1;
-    for (i32 d = 0; d <= MAX_DISTANCE; ++d) {
-        i32 rows = h->height[d];
-        if (rows > VIEW_H && rows != last && !place(1, rows)) return false;
-        last = rows;
     }
     return true;
 }
 
 void walls_asm(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen)
 {
-    if (h->height_scale != built_scale) {
-        usable = build(h);
-        built_scale = h->height_scale;
+    if (h->height_scale != checked_scale) {
+        usable = steps_as_assumed(h) && (segment.seg || build());
+        checked_scale = h->height_scale;
     }
     if (usable) asm_draw_walls(v, h->height, textures, screen);
     else draw_walls(v, h, textures, screen);
