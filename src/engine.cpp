@@ -144,9 +144,9 @@ void present_frame(Engine *e)
     plat::bind_frame(e->frame);
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     present_view(frame, aux_ptr<u8>(video));
-    if ((e->scene.effects & FX_FACE) && e->face != e->shown_face) {     // only when it changes
+    if ((e->scene.effects & FX_FACE) && e->face + 1 != e->face_drawn) {     // only when it changes
         present_face(frame + FACE_OFFSET + e->face * FACE_BYTES, aux_ptr<u8>(video));
-        e->shown_face = e->face;
+        e->face_drawn = e->face + 1;
     }
     e->times.present += lap(&t);
 }
@@ -156,7 +156,7 @@ void present_screen(Engine *e)
     Far video = plat::video_mem();
     plat::bind_aux(video);
     present_layout(aux_ptr<u8>(video));
-    e->shown_face = -1;                                         // the layout covered it
+    e->face_drawn = 0;                                         // the layout covered it
     present_frame(e);
 }
 

@@ -21,8 +21,7 @@ struct Engine {
     u8 palette[768];            // 8-bit RGB as in the PCX files
     Far trig, textures, frame;  // far segments (see seg.h)
     int face = 0;               // face frame shown, 0..4
-    int shown_face = -1;        // face frame on the screen now (-1: none or unknown)
-    int shown_face = -1;        // face frame on the screen now (-1: none or unknown)
+    int face_drawn = 0;         // 1 + the face frame on the screen now (0: none or unknown)
     StageTimes times = {};      // accumulated by render_frame / present_frame
     u8 precision = 0;           // /P: which GenView (variants.h; 0 = seed)
     Far fine = {0, 0};          // /P:fine's tables (variants.h), else unallocated

@@ -128,7 +128,7 @@ void screenshot(Engine *e)
     }
 }
 
-struct Stats { u32 memory_kb, frames, ticks; };
+struct Stats { u32 memory_kb, frames, ticks, memory_end_kb; };
 
 // Where the frames' input comes from, and where it is written.
 struct Session {
@@ -190,7 +190,7 @@ Stats event_loop(Engine *e, Session *s)
     render_frame(e);
     present_screen(e);
     e->times = StageTimes{};
-    Stats st{plat::free_kb(), 0, 0};
+    Stats st{plat::free_kb(), 0, 0, 0};
     u32 start = plat::ticks();
     FrameInput in;
     while (!plat::key_hit(key::ESC) && (i32)st.frames != s->o.frames && s->next(st.frames, &in)) {
@@ -211,6 +211,7 @@ Stats event_loop(Engine *e, Session *s)
         s->logged(st.frames, e->pov);
     }
     st.ticks = plat::ticks() - start;
+    st.memory_end_kb = plat::free_kb();
     s->close();
     return st;
 }
@@ -234,6 +235,7 @@ void report(const Stats &s, const Engine &e, bool stages)
     t.clear(); say(t.str("Frame rate: ").fixed(fps100, 2, 6).str(" f/s\n"));
     t.clear(); t.str("Position: ").num(e.pov.x >> 16).chr(' ').num(e.pov.y >> 16).chr(' ');
     say(t.fixed((i64)e.pov.angle * 100 / DEG, 2).nl());
+    t.clear(); say(t.str("Memory at end: ").num(s.memory_end_kb).str("k\n"));
     if (!stages) return;
     const StageTimes &st = e.times;
     u32 total = st.cast + st.fill + st.walls + st.present;

@@ -90,7 +90,7 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     bool has_face = e->scene.effects & FX_FACE;
     active_routines = &ref;
     render_frame(e);
-    e->shown_face = -1;                   // present the face whether or not it changed
+    e->face_drawn = 0;                    // present the face whether or not it changed
     present_frame(e);
     ref_view = e->view;
     active_routines = &test;
@@ -100,7 +100,7 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     frame_check(r, e->pov, "draw", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
     spoil(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H);
     if (has_face) spoil(face, FACE_W, face_view, SCREEN_W, FACE_W, FACE_H);
-    e->shown_face = -1;
+    e->face_drawn = 0;
     present_frame(e);
     frame_check(r, e->pov, "blit", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
     if (has_face) frame_check(r, e->pov, "face blit", differ(face, FACE_W, face_view, SCREEN_W, FACE_W, FACE_H));

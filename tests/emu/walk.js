@@ -1,28 +1,60 @@
 // walk.js -- DOSBox-X: held arrow keys reach the int 9 handler and move the
-// view.  From the demo maze's start (224,288) facing east down the north
-// corridor: UP moves east, LEFT turns toward north (angles decrease), and
-// ESC reports the changed position.  Movement is per timer tick, so the
+// view in the demo maze, one phase per run, each checked from the ESC
+// report's position:
+//   forward  from (224,288) facing east down the north corridor: x grows, y stays
+//   turn     LEFT turns toward north (the angle decreases through 0)
+//   blocked  facing the corridor's west end wall, 96 units away: stops short
+//            of it (the seed's 48-unit HitTest distance) and stays on its row
+//   slide    into that wall at 160 degrees: slides south down the side
+//            corridor instead of stopping
+// After each phase the screen (before ESC) equals raycastr-host's render of
+// the reported POV pixel for pixel, the face box aside (it animates), and ESC
+// leaves text mode and errorlevel 0.  Movement is per timer tick, so the
 // cycles setting changes only how fast the scene loads.
 "use strict";
+const fs = require("fs");
+const os = require("os");
+const path = require("path");
+const { execFileSync } = require("child_process");
 const { harness, paths, test, checkReport } = require("./common");
+const { screenOf, inBox } = require("../../tools/harness/lib/screen");
+const { diffImage } = require("../../tools/harness/lib/diffpage");
 
-test("walk", async (check) => {
+const ROOT = path.join(__dirname, "../..");
+const FACE = { x: 266, y: 133, w: 50, h: 45 };
+
+function hostScreen(exe, pos) {
+  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "walk-")), "W.PCX");
+  execFileSync(path.join(path.dirname(path.resolve(exe)), "raycastr-host"),
+    ["data/DEMO.SCN", `/POV:${pos.x},${pos.y},${pos.deg}`, `/SHOT:${out}`], { cwd: ROOT });
+  return screenOf(harness.decodePcx(fs.readFileSync(out)));
+}
+
+async function phase(check, name, pov, keys) {
   const r = await harness.run({
-    ...paths(), cycles: "fixed 20000", timeoutMs: 60000, finalShot: true,
-    keys: [{ wait: 4000 }, { shot: "start" }, { hold: "UP", ms: 1500 }, { hold: "LEFT", ms: 600 },
-      { wait: 500 }, { shot: "moved" }, { hold: "ESC", ms: 150 }],
+    ...paths(), args: `/POV:${pov}`, cycles: "fixed 20000", timeoutMs: 60000, finalShot: true,
+    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, ...keys, { wait: 600 }, { shot: "end" }, { hold: "ESC", ms: 150 }],
   });
   checkReport(check, r.lines);
-  const pos = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");
-  check(pos !== null, `position line: ${r.lines[6]}`);
-  if (pos) {
-    const [x, y, deg] = [+pos[1], +pos[2], +pos[3]];
-    check(x > 224 + 64, `moved east along the view: x ${x} > 288`);
-    check(y === 288, `stayed on the corridor's line: y ${y} = 288`);
-    check(deg > 270 && deg < 360, `turned left (toward north): ${deg} degrees`);
-  }
-  const [start, moved] = r.shots;
-  check(start && moved && !Buffer.from(start.data).equals(Buffer.from(moved.data)), "the view changed on screen");
-  check(r.errorlevel === 0, `errorlevel ${r.errorlevel} = 0`);
-  check(r.shellContinued, "the shell ran the next command");
+  const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");
+  check(m !== null, `${name}: position line ${JSON.stringify(r.lines[6])}`);
+  check(r.errorlevel === 0 && r.shellContinued && r.shots.at(-1).width === 720,
+    `${name}: errorlevel ${r.errorlevel}, the shell went on, text mode`);
+  if (!m) return null;
+  const pos = { x: +m[1], y: +m[2], deg: +m[3] };
+  const want = hostScreen(paths().exe, pos), got = r.shots[0];
+  const { pixels } = diffImage(want, got, undefined, inBox(want.width, 2, FACE));
+  check(pixels === 0, `${name}: the screen equals the host render of ${m.slice(1).join(" ")} (${pixels} pixels differ)`);
+  return pos;
+}
+
+test("walk", async (check) => {
+  const fwd = await phase(check, "forward", "224,288,0", [{ hold: "UP", ms: 1500 }]);
+  if (fwd) check(fwd.x > 224 + 128 && fwd.y === 288 && fwd.deg === 0, `forward: east along the view to ${fwd.x},${fwd.y}`);
+  const turn = await phase(check, "turn", "224,288,0", [{ hold: "LEFT", ms: 600 }]);
+  if (turn) check(turn.deg > 270 && turn.deg < 360 && turn.x === 224, `turn: left, toward north, to ${turn.deg} degrees`);
+  const stop = await phase(check, "blocked", "224,288,180", [{ hold: "UP", ms: 2500 }]);
+  if (stop) check(stop.x >= 128 + 38 && stop.x <= 128 + 58 && stop.y === 288, `blocked: stopped at x ${stop.x}, 38..58 from the wall`);
+  const slide = await phase(check, "slide", "224,288,160", [{ hold: "UP", ms: 2500 }]);
+  if (slide) check(slide.y > 288 + 128 && slide.x < 224, `slide: along the wall, south to ${slide.x},${slide.y}`);
 });
