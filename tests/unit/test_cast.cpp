@@ -8,24 +8,9 @@
 #include <vector>
 #include "cast.h"
 #include "cast_reference.h"
-#include "scene.h"
+#include "world.h"
 
 namespace {
-
-struct World {
-    std::unique_ptr<Scene> scene = std::make_unique<Scene>();
-    std::unique_ptr<WallMaps> walls = std::make_unique<WallMaps>();
-    std::unique_ptr<TrigTables> trig = std::make_unique<TrigTables>();
-    explicit World(const char *file)
-    {
-        Text err;
-        std::string path = std::string(RC_SOURCE_DIR) + "/data/" + file;
-        EXPECT_TRUE(scene_load(path.c_str(), scene.get(), &err)) << err.c_str();
-        build_walls(scene->cells, walls.get());
-        build_trig(trig.get());
-    }
-    bool open(int x, int y) const { return !cell_at(scene->cells, x, y); }
-};
 
 // Positions: cell centres, points on x and y boundaries and grid corners of
 // open cells, plus a few off-grid points, every `stride` cells.

@@ -1,40 +1,25 @@
 // Movement: the seed's HitTest and sliding keep the POV out of every wall,
 // whatever keys are held, and it slides along walls it meets at an angle.
 #include <gtest/gtest.h>
-#include <memory>
 #include <random>
-#include <string>
 #include "move.h"
-#include "scene.h"
+#include "world.h"
 
 namespace {
-struct World {
-    std::unique_ptr<Scene> scene = std::make_unique<Scene>();
-    std::unique_ptr<WallMaps> walls = std::make_unique<WallMaps>();
-    std::unique_ptr<TrigTables> trig = std::make_unique<TrigTables>();
-    explicit World(const char *file)
-    {
-        Text err;
-        std::string path = std::string(RC_SOURCE_DIR) + "/data/" + file;
-        EXPECT_TRUE(scene_load(path.c_str(), scene.get(), &err)) << err.c_str();
-        build_walls(scene->cells, walls.get());
-        build_trig(trig.get());
-    }
-    Pov start() const { return Pov{scene->start_x << 16, scene->start_y << 16, scene->start_angle}; }
-    void tick(Pov *p, u8 in) const { move_tick(p, in, walls.get(), scene->cells, trig.get()); }
-};
+Pov start(const World &w) { return Pov{w.scene->start_x << 16, w.scene->start_y << 16, w.scene->start_angle}; }
+void tick(const World &w, Pov *p, u8 in) { move_tick(p, in, w.walls.get(), w.scene->cells, w.trig.get()); }
 
 void random_walk(const char *file, u32 seed)
 {
     World w(file);
-    Pov p = w.start();
+    Pov p = start(w);
     std::mt19937 rng(seed);
     int moved = 0;
     for (int t = 0; t < 200000; ++t) {
         u8 in = (u8)(rng() % 16);
         if (rng() % 4) in |= IN_UP;                       // mostly forward: reach walls
         Pov before = p;
-        w.tick(&p, in);
+        tick(w, &p, in);
         moved += p.x != before.x || p.y != before.y;
         int x = p.x >> 16, y = p.y >> 16;
         ASSERT_TRUE(x >= 0 && x < WORLD && y >= 0 && y < WORLD) << t;
@@ -53,7 +38,7 @@ TEST(Move, StopsShortOfAWallFacingIt)
 {
     World w("FIG1.SCN");                   // east wall of the room at x = 448
     Pov p{96 << 16, 96 << 16, 0};
-    for (int t = 0; t < 100; ++t) w.tick(&p, IN_UP);
+    for (int t = 0; t < 100; ++t) tick(w, &p, IN_UP);
     int gap = 448 - (p.x >> 16);
     EXPECT_GE(gap, CHECK_DIST - MOVE_PER_TICK);
     EXPECT_LE(gap, CHECK_DIST + MOVE_PER_TICK);
@@ -64,7 +49,7 @@ TEST(Move, SlidesAlongAWallMetAtAnAngle)
 {
     World w("FIG1.SCN");
     Pov p{96 << 16, 160 << 16, 20 * DEG};  // heading east-south-east toward the east wall
-    for (int t = 0; t < 100; ++t) w.tick(&p, IN_UP);
+    for (int t = 0; t < 100; ++t) tick(w, &p, IN_UP);
     EXPECT_GT(p.y >> 16, 160 + 40) << "kept moving south along the wall";
     EXPECT_EQ(p.angle, 20 * DEG);
 }
@@ -72,10 +57,10 @@ TEST(Move, SlidesAlongAWallMetAtAnAngle)
 TEST(Move, TurnsFiveDegreesPerTickAndWraps)
 {
     World w("FIG1.SCN");
-    Pov p = w.start();
-    w.tick(&p, IN_LEFT);
+    Pov p = start(w);
+    tick(w, &p, IN_LEFT);
     EXPECT_EQ(p.angle, ANGLES - TURN_PER_TICK);
-    w.tick(&p, IN_RIGHT);
-    w.tick(&p, IN_RIGHT);
+    tick(w, &p, IN_RIGHT);
+    tick(w, &p, IN_RIGHT);
     EXPECT_EQ(p.angle, TURN_PER_TICK);
 }
