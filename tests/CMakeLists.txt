@@ -112,6 +112,18 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_golden_dosboxx COMMAND ${GOLDEN} dos ${GOLDEN_ARGS})
   add_test(NAME emu_golden_dosbox074 COMMAND ${GOLDEN} dos --emulator dosbox074 ${GOLDEN_ARGS})
   set_tests_properties(golden_host PROPERTIES TIMEOUT 30)
+  # The recorded demo (tests/golden/play): the same dumped frames on every run,
+  # in both emulators and with /C, equal to the host's and to its /SHOTs.
+  set(PLAYBACK ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/harness/bin/playback.js)
+  set(PLAYBACK_ARGS --host $<TARGET_FILE:raycastr-host> --exe ${EMU_EXE} --data ${EMU_DATA}
+      --out ${CMAKE_BINARY_DIR}/playback-diff)
+  add_test(NAME playback_host COMMAND ${PLAYBACK} host ${PLAYBACK_ARGS})
+  add_test(NAME emu_playback_dosboxx COMMAND ${PLAYBACK} dos ${PLAYBACK_ARGS})
+  add_test(NAME emu_playback_dosboxx_cpp COMMAND ${PLAYBACK} dos --extra /C ${PLAYBACK_ARGS})
+  add_test(NAME emu_playback_dosbox074 COMMAND ${PLAYBACK} dos --emulator dosbox074 ${PLAYBACK_ARGS})
+  set_tests_properties(playback_host PROPERTIES TIMEOUT 30)
+  set_tests_properties(emu_playback_dosboxx emu_playback_dosboxx_cpp emu_playback_dosbox074
+      PROPERTIES TIMEOUT 120 LABELS emu)
   set_tests_properties(emu_golden_dosboxx emu_golden_dosbox074 PROPERTIES TIMEOUT 180 LABELS emu)
 else()
   message(STATUS "node not found: emulator tests (tests/emu) not registered")
