@@ -10,10 +10,11 @@ const EL_RE = /@@EL=(\d+)@@/;
 
 // logFile: append everything to that file instead of the console (DOSBox 0.74
 // has no console the harness can read).  then: command lines run after the
-// errorlevel is recorded and before the end marker (their output is in raw).
-function makeBatch({ program, args = "", logFile = null, then = [] }) {
+// errorlevel is recorded and before the end marker (their output is in raw);
+// before: command lines run ahead of the start marker (output in raw too).
+function makeBatch({ program, args = "", logFile = null, then = [], before = [] }) {
   const to = logFile ? ` >> ${logFile}` : "";
-  const lines = ["@echo off", `echo ${MARK_RUN}${to}`, "set EL=0", `${program} ${args}${to}`];
+  const lines = ["@echo off", ...before, `echo ${MARK_RUN}${to}`, "set EL=0", `${program} ${args}${to}`];
   for (let n = 1; n < 256; n++) lines.push(`if errorlevel ${n} set EL=${n}`);
   lines.push(`echo @@EL=%EL%@@${to}`, ...then, `echo ${MARK_END}${to}`);
   return lines.join("\r\n") + "\r\n";

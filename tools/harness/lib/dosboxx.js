@@ -27,12 +27,12 @@ function dosboxConf({ cputype, cycles, machine }) {
 
 async function runDosboxX(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000", machine = "svga_s3",
-    keys = [], timeoutMs = 60000, readFiles = [], finalShot = false, then = [] } = opts;
+    keys = [], timeoutMs = 60000, readFiles = [], finalShot = false, then = [], before = [] } = opts;
   checkScript(keys);
   const t0 = Date.now();
   const program = path.basename(exe).toUpperCase();
   const files = driveFor(opts);
-  files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args, then })) });
+  files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args, then, before })) });
   const ci = await loadEmulators().dosboxXNode([
     ...files.map((f) => ({ path: f.path, contents: new Uint8Array(f.contents) })),
     { dosboxConf: dosboxConf({ cputype, cycles, machine }), jsdosConf: { version: "8.4.2" } },
@@ -95,6 +95,7 @@ class Session {
       else if ("wait" in s) await sleep(s.wait);
       else if ("waitFor" in s) await this.waitStep(s);
       else if ("waitVideo" in s) await this.waitVideo(s.waitVideo);
+      else if ("waitFile" in s) await this.waitFile(s);
       else this.shots.push(await this.shot(s.shot));
     }
   }
@@ -109,6 +110,16 @@ class Session {
     const seen = new Promise((resolve) => this.waitFor(waitFor, resolve));
     if (!timeout) return seen;
     return withTimeout(seen, timeout, () => `"${waitFor}" did not appear`);
+  }
+
+  // Resolves once the program has written the file (polled every 100 ms).
+  async waitFile({ waitFile, timeout }) {
+    const until = Date.now() + (timeout ?? 60000);
+    for (;;) {
+      try { await readBack(this.ci, waitFile); return; } catch { /* not yet */ }
+      if (Date.now() > until) throw new Error(`${waitFile} did not appear`);
+      await sleep(100);
+    }
   }
 
   // Resolves once the screen has the size "WxH" (mode 13h: "640x400").

@@ -2,7 +2,8 @@
 // emulator, starting when the batch is about to run the program.  Keys are
 // GLFW codes or the names below.
 //   {"press": K} {"release": K} {"hold": K, "ms": N} {"wait": N}
-//   {"waitFor": "text", "timeout": N} {"waitVideo": "640x400"} {"shot": "name"}
+//   {"waitFor": "text", "timeout": N} {"waitFile": "NAME", "timeout": N}
+//   {"waitVideo": "640x400"} {"shot": "name"}
 "use strict";
 
 const KEY_CODES = {
@@ -18,7 +19,7 @@ function keyCode(k) {
   throw new Error(`unknown key: ${k}`);
 }
 
-const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "waitVideo", "shot"];
+const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "waitFile", "waitVideo", "shot"];
 
 function checkScript(script) {
   if (!Array.isArray(script)) throw new Error("key script must be a JSON array");

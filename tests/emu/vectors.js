@@ -1,0 +1,37 @@
+// vectors.js -- RAYCASTR gives back every interrupt vector it takes (int 8,
+// int 9, int 1Bh, int 23h) however it ends: VEC.COM (tests/emu/vectors.asm,
+// assembled here with nasm) prints the four vectors before and after a run
+// that ends with ESC, one stopped by Ctrl-Break, one refused after mode 13h
+// and the handlers were set up (a missing recording) and one out of memory.
+"use strict";
+const fs = require("fs");
+const os = require("os");
+const path = require("path");
+const { execFileSync } = require("child_process");
+const { harness, paths, test } = require("./common");
+
+function vecCom() {
+  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "vec-")), "VEC.COM");
+  execFileSync("nasm", ["-t", "-f", "bin", path.join(__dirname, "vectors.asm"), "-o", out]);
+  return fs.readFileSync(out);
+}
+
+const CTRL = 341, PAUSE = 284;
+const CASES = [
+  { label: "ESC", args: "", level: 0, keys: [{ waitVideo: "640x400" }, { wait: 800 }, { hold: "ESC", ms: 150 }] },
+  { label: "Ctrl-Break", args: "", level: 5, keys: [{ waitVideo: "640x400" }, { wait: 800 }, { press: CTRL },
+    { wait: 100 }, { hold: PAUSE, ms: 150 }, { release: CTRL }] },
+  { label: "missing recording", args: "/PLAY:NOSUCH.RCR", level: 2, keys: [] },
+  { label: "out of memory", args: "/RESERVE:600", level: 8, keys: [] },
+];
+
+test("vectors", async (check) => {
+  const files = [{ path: "VEC.COM", contents: vecCom() }];
+  for (const c of CASES) {
+    const r = await harness.run({ ...paths(), args: c.args, cycles: "fixed 20000", timeoutMs: 60000, files,
+      before: ["VEC.COM"], then: ["VEC.COM"], keys: c.keys });
+    const seen = harness.cleanText(r.raw).split("\n").filter((l) => /^VEC( [0-9A-F]{4}:[0-9A-F]{4}){4}$/.test(l));
+    check(r.errorlevel === c.level, `${c.label}: errorlevel ${r.errorlevel} = ${c.level}`);
+    check(seen.length === 2 && seen[0] === seen[1], `${c.label}: int 8/9/1Bh/23h before and after: ${JSON.stringify(seen)}`);
+  }
+});
