@@ -4,7 +4,8 @@
 // cases of hard_cases.h.  Writes JSON to stdout:
 //   {"povs": n, "variants": {name: {metrics}}, "marks": {name: [columns]}}
 // marks: the columns of the crop frame (--frame x,y,deg on DEMO.SCN) whose
-// height is off by >= 1 pixel, texture column by >= 2, or style wrong.
+// height is off by >= 1 pixel, texture column by >= 2, or style wrong, or
+// whose height is >= 2 pixels from the ideal pinhole camera's.
 //   accuracy DATA_DIR [--frame x,y,deg]
 #include <cstdio>
 #include <cstdlib>
@@ -54,7 +55,7 @@ void measure(Precision p, const World &w, int x, int y, int a, const HeightTable
         s->ideal_sum += ih;
         bool spike = k.height_err >= 2 && (i == 0 || c[i - 1].height_err <= 1) && (i == VIEW_W - 1 || c[i + 1].height_err <= 1);
         s->spikes += spike;
-        if (marks && (!k.style_ok || k.see_through || k.height_err >= 1 || k.tex_err >= 2)) marks->push_back(i);
+        if (marks && (!k.style_ok || k.see_through || k.height_err >= 1 || k.tex_err >= 2 || ih >= 2)) marks->push_back(i);
         if (!k.exact_hit || !k.variant_hit) continue;
         ++s->hits;
         s->dist_max = std::max(s->dist_max, k.dist_err);
@@ -81,7 +82,7 @@ int main(int argc, char **argv)
         return 2;
     }
     std::string data = argv[1];
-    int fx = 3330, fy = 2990, fdeg = 200;
+    int fx = 1088, fy = 768, fdeg = 45;
     if (argc >= 4 && std::string(argv[2]) == "--frame") std::sscanf(argv[3], "%d,%d,%d", &fx, &fy, &fdeg);
     HeightTables ht;
     build_heights(&ht, HEIGHT_SCALE_DEFAULT);
