@@ -18,6 +18,7 @@ set(CORE_SOURCES
     src/tables.cpp
     src/cast.cpp
     src/draw.cpp
+    src/effects.cpp
     src/present.cpp
     src/routines.cpp
     src/selftest.cpp

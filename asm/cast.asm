@@ -39,7 +39,7 @@ SEC_ABS   equ 4*ANGLES*4
 CSC_ABS   equ 5*ANGLES*4
 VIEW_COS  equ 6*ANGLES*4
 YWALL     equ MAP_CELLS*(MAP_CELLS+1)   ; offsetof(WallMaps, ywall)
-COL_SIZE  equ 6                         ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle}
+COL_SIZE  equ 8                         ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle, u8 side, u8 pad}
 FARTHEST  equ VIEW_W*COL_SIZE           ; offsetof(View, farthest)
 
 section .bss                            ; dwords first: aligned
@@ -343,6 +343,7 @@ asm_gen_view:
         mov     eax,[lx]
         cmp     eax,[ly]
         ja      short @@tryy
+        xor     si,si                   ; si = side = 0 (X wall)
         mov     dh,[hxc+2]              ; col = (hx.cross >> 16) & 63
         and     dh,TEX-1
         mov     cx,[ang]                ; east (a < 90 || a > 270): col
@@ -355,6 +356,7 @@ asm_gen_view:
 @@tryy: mov     dl,[hyf]                ; else if (hy.face)
         test    dl,dl
         jz      short @@void
+        mov     si,1                    ; si = side = 1 (Y wall)
         mov     eax,[ly]
         mov     dh,[hyc+2]              ; col = (hy.cross >> 16) & 63
         and     dh,TEX-1
@@ -379,11 +381,13 @@ asm_gen_view:
         jmp     short @@store
 @@void: xor     cx,cx                   ; nothing: style 0, texcol 0,
         mov     dx,MAX_DISTANCE-1       ;   d = MAX_DISTANCE - 1
-; v->col[i] = {style, texcol, d, a}; farthest = max(farthest, d)
+        xor     si,si                   ;   side 0
+; v->col[i] = {style, texcol, d, a, side, 0}; farthest = max(farthest, d)
 @@store:
         mov     bx,[cptr]
         mov     [bx],cx                 ; style, texcol
         mov     [bx+2],dx               ; distance
+        mov     [bx+6],si               ; side, pad = 0
         mov     ax,[ang]
         mov     [bx+4],ax               ; angle
         movzx   edx,dx                  ; if (d > farthest) farthest = d

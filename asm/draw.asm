@@ -5,16 +5,24 @@ BITS 16
 CPU 386
 
 global asm_draw_walls, asm_fill_floor_ceiling, asm_copy_far, asm_scalers
+global asm_walls_lit, asm_walls_flat, asm_walls_flat_lit
 
 VIEW_W  equ 240                         ; ScreenBuffer stride
 VIEW_H  equ 120                         ; the most rows a slice can have
-COL_SIZE equ 6                          ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle}
+COL_SIZE equ 8                          ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle, u8 side, u8 pad}
+COL_SIDE equ 6                          ; offsetof(Column, side)
+LIGHT_BUFFER equ 44658                  ; present.h: the lit drawer's column buffer in FRAME
 TEX_BYTES equ 4096                      ; one 64 x 64 texture
 TEX     equ 64                          ; texels a column
 
 section .bss
 asm_scalers: resd VIEW_H+1              ; u32 asm_scalers[rows]: far (offset, segment) of each scaler
 wend:   resw 1                          ; &v->col[VIEW_W]
+htab:   resw 1                          ; the height table (lit and flat drawers)
+tbase:  resw 1                          ; textures - TEX_BYTES (asm_walls_lit)
+cmapo:  resw 1                          ; the colormap's offset in FRAME (lit drawers)
+flatp:  resw 1                          ; the flat colours (flat drawers)
+colp:   resw 1                          ; &v->col[i] while bx is the colormap row
 
 section .text
 ; extern "C" void asm_draw_walls(const View *v, const i16 *height,
@@ -135,6 +143,200 @@ clipped:
 %endrep
         pop     edx
         pop     ebx
+        ret
+
+; extern "C" void asm_walls_lit(const View *v, const i16 *height,
+;     const u8 AUX *textures, u8 FRAME *screen, const u8 FRAME *cmap,
+;     u32 shift, u32 side_mask)
+; walls_textured_lit (src/draw.cpp): each slice through its colormap row
+; (distance >> shift) + (side & side_mask).  Per column the 64 texels of
+; the texture column are translated through the row into LIGHT_BUFFER (in
+; FRAME) and the same compiled scaler (or `clipped`) then draws from there
+; with FS = FRAME: the scaled pixels equal row[texcol[t]].
+asm_walls_lit:
+        push    ebp
+        push    ebx
+        push    esi
+        push    edi
+        push    fs
+        mov     bx,[esp+18+4]           ; bx = &v->col[0]
+        mov     ax,[esp+18+8]           ; htab = height
+        mov     [htab],ax
+        mov     ax,[esp+18+12]          ; tbase = textures - TEX_BYTES
+        sub     ax,TEX_BYTES
+        mov     [tbase],ax
+        mov     di,[esp+18+16]          ; di = screen + i, i = 0
+        mov     ax,[esp+18+20]          ; cmapo = cmap
+        mov     [cmapo],ax
+        mov     cl,[esp+18+24]          ; cl = shift
+        mov     ch,[esp+18+28]          ; ch = side_mask
+        lea     ax,[bx+VIEW_W*COL_SIZE] ; wend = &v->col[VIEW_W]
+        mov     [wend],ax
+; register map of the column loop:
+;   ds:bx = &v->col[i] (the colormap row while translating)
+;   cl = shift    ch = side_mask    gs:di = screen + i
+;   fs:si = texture column (then FRAME:LIGHT_BUFFER)    bp = rows * 4
+@@col:  mov     bp,[bx+2]               ; bp = &height[c.distance]
+        add     bp,bp
+        add     bp,[htab]
+        mov     bp,[bp]                 ; bp = rows = height[c.distance]
+        shl     bp,2                    ; bp = rows * 4 (index into scalers)
+        mov     ah,[bx]                 ; ah = c.style
+        test    ah,ah                   ; !c.style: nothing hit, drawn as void
+        jz      @@void
+        shl     ah,4                    ; ax = style * 4096
+        movzx   si,byte [bx+1]          ; si = c.texcol * 64
+        shl     si,6
+        mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
+        add     si,ax
+        add     si,[tbase]
+        mov     [colp],bx               ; (bx: the row while translating)
+        mov     dx,[bx+2]               ; dx = c.distance >> shift
+        shr     dx,cl
+        mov     al,[bx+COL_SIDE]        ; + (c.side & side_mask)
+        and     al,ch
+        add     dl,al
+        mov     bh,dl                   ; bx = cmap + row * 256
+        mov     bl,0
+        add     bx,[cmapo]
+%assign k 0
+%rep TEX
+        mov     al,[fs:si+k]            ; al = texcol[k]
+        gs xlatb                        ; al = row[al]
+        mov     [gs:LIGHT_BUFFER+k],al  ; buffer[k] = row[texcol[k]]
+%assign k k+1
+%endrep
+        push    fs                      ; fs:si = FRAME:LIGHT_BUFFER
+        mov     ax,gs
+        mov     fs,ax
+        mov     si,LIGHT_BUFFER
+        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped, not compiled
+        ja      short @@clip
+        call    far [bp+asm_scalers]    ; asm_scalers[rows](): the slice (ss = ds)
+@@back: pop     fs                      ; fs = textures again
+        mov     bx,[colp]
+@@next: inc     di                      ; ++i
+        add     bx,COL_SIZE
+        cmp     bx,[wend]               ; i < VIEW_W
+        jne     @@col
+        pop     fs
+        pop     edi
+        pop     esi
+        pop     ebx
+        pop     ebp
+        o32 ret
+@@clip: call    clipped                 ; the slice, clipped to the view
+        jmp     short @@back
+; void: rows = height[d], clipped to VIEW_H, centred, all 0 (as asm_draw_walls)
+@@void: shr     bp,2                    ; bp = rows
+        mov     ax,VIEW_H               ; top = (VIEW_H - rows) >> 1
+        sub     ax,bp
+        sar     ax,1
+        jns     short @@vtop            ; top < 0: rows = VIEW_H, top = 0
+        xor     ax,ax
+        mov     bp,VIEW_H
+@@vtop: imul    si,ax,VIEW_W            ; si = screen + top * VIEW_W + i
+        add     si,di
+        test    bp,bp                   ; for (r = top; r < top + rows; ++r)
+        jz      short @@next
+@@vrow: mov     byte [gs:si],0          ;   screen[r * VIEW_W + i] = 0
+        add     si,VIEW_W
+        dec     bp
+        jnz     short @@vrow
+        jmp     short @@next
+
+; extern "C" void asm_walls_flat(const View *v, const i16 *height,
+;     const u8 *flat, u8 FRAME *screen)
+; extern "C" void asm_walls_flat_lit(const View *v, const i16 *height,
+;     const u8 *flat, u8 FRAME *screen, const u8 FRAME *cmap, u32 shift,
+;     u32 side_mask)
+; walls_flat and walls_flat_lit (src/draw.cpp): every column one colour,
+; flat[style] (then row[flat[style]] for the lit one), stored by jumping
+; into `stores` so that exactly the slice's rows are written: one
+; instruction a pixel and no texel loads.  One macro makes both: the lit
+; translation is assembled in, never tested for.
+%macro FLAT_WALLS 1                     ; %1 = 1: lit
+        push    ebp
+        push    ebx
+        push    esi
+        push    edi
+        mov     bx,[esp+16+4]           ; bx = &v->col[0]
+        mov     ax,[esp+16+8]           ; htab = height
+        mov     [htab],ax
+        mov     ax,[esp+16+12]          ; flatp = flat
+        mov     [flatp],ax
+        mov     di,[esp+16+16]          ; di = screen + i, i = 0
+%if %1
+        mov     ax,[esp+16+20]          ; cmapo = cmap
+        mov     [cmapo],ax
+        mov     cl,[esp+16+24]          ; cl = shift
+        mov     ch,[esp+16+28]          ; ch = side_mask
+%endif
+        lea     ax,[bx+VIEW_W*COL_SIZE] ; wend = &v->col[VIEW_W]
+        mov     [wend],ax
+; register map of the column loop:
+;   ds:bx = &v->col[i]    gs:di = screen + i    al = the colour
+;   bp = rows, then the entry into `stores`    gs:si = screen + top * VIEW_W + i
+;   cl = shift    ch = side_mask (lit)
+%%col:  mov     si,[bx+2]               ; bp = rows = height[c.distance]
+        add     si,si
+        add     si,[htab]
+        mov     bp,[si]
+        mov     ax,VIEW_H               ; top = (VIEW_H - rows) >> 1
+        sub     ax,bp
+        sar     ax,1
+        jns     short %%top             ; top < 0: rows = VIEW_H, top = 0
+        xor     ax,ax
+        mov     bp,VIEW_H
+%%top:  imul    si,ax,VIEW_W            ; si = screen + top * VIEW_W + i
+        add     si,di
+        movzx   dx,byte [bx]            ; al = flat[c.style]
+        add     dx,[flatp]
+        xchg    dx,si
+        mov     al,[si]
+        xchg    dx,si
+%if %1
+        mov     dx,[bx+2]               ; dl = (c.distance >> shift)
+        shr     dx,cl
+        mov     ah,[bx+COL_SIDE]        ;      + (c.side & side_mask): the row
+        and     ah,ch
+        add     dl,ah
+        mov     dh,dl                   ; dx = cmap + row * 256 + colour
+        mov     dl,al
+        add     dx,[cmapo]
+        xchg    dx,si                   ; al = row[flat[c.style]]
+        mov     al,[gs:si]
+        xchg    dx,si
+%endif
+        imul    bp,bp,-5                ; bp = stores_end - rows * 5
+        add     bp,stores_end
+        call    bp                      ; rows r-1 .. 0: screen[top + r][i] = al
+        inc     di                      ; ++i
+        add     bx,COL_SIZE
+        cmp     bx,[wend]               ; i < VIEW_W
+        jne     %%col
+        pop     edi
+        pop     esi
+        pop     ebx
+        pop     ebp
+        o32 ret
+%endmacro
+
+asm_walls_flat:
+        FLAT_WALLS 0
+asm_walls_flat_lit:
+        FLAT_WALLS 1
+
+; VIEW_H stores, row VIEW_H-1 first: entered rows*5 bytes before its end,
+; it writes rows rows-1 .. 0 of the slice at gs:si; then returns.
+stores:
+%assign j VIEW_H-1
+%rep VIEW_H
+        db      65h, 88h, 84h           ; mov [gs:si+j*VIEW_W],al (disp16 always: 5 bytes)
+        dw      j*VIEW_W
+%assign j j-1
+%endrep
+stores_end:
         ret
 
 ; extern "C" void asm_copy_far(u16 seg, u16 off, const u8 *src, u16 n)

@@ -39,6 +39,8 @@ struct Column {
     u8 texcol;
     u16 distance;         // world units, MIN_DISTANCE..MAX_DISTANCE-1
     i16 angle;            // the ray's angle, engine units
+    u8 side;              // 0: an X wall (the XZ ray won) or nothing, 1: a Y wall (sidelight)
+    u8 pad;               // 0; keeps Column 8 bytes (asm/cast.asm, asm/draw.asm: COL_SIZE)
 };
 struct View {
     Column col[VIEW_W];

@@ -18,6 +18,23 @@ void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, 
     for (; rows > 0; --rows, dst += VIEW_W, offset += step) *dst = texcol[offset >> 16];
 }
 
+// draw_slice with every texel looked up in the colormap row `row`.
+void draw_slice_lit(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step,
+                    const u8 FRAME *row)
+{
+    for (; rows >= 4; rows -= 4, dst += 4 * VIEW_W) {
+        dst[0] = row[texcol[offset >> 16]];
+        offset += step;
+        dst[VIEW_W] = row[texcol[offset >> 16]];
+        offset += step;
+        dst[2 * VIEW_W] = row[texcol[offset >> 16]];
+        offset += step;
+        dst[3 * VIEW_W] = row[texcol[offset >> 16]];
+        offset += step;
+    }
+    for (; rows > 0; --rows, dst += VIEW_W, offset += step) *dst = row[texcol[offset >> 16]];
+}
+
 // Whole rows, four pixels a store (rows are 240 bytes: dword aligned).
 static void fill_rows(u8 FRAME *screen, i32 from, i32 to, u8 color)
 {
@@ -66,4 +83,65 @@ void draw_fill(const View *v, const HeightTables *h, u8 FRAME *screen, u8 ceilin
 void draw_walls(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen)
 {
     for (int i = 0; i < VIEW_W; ++i) draw_column(v->col[i], i, h, textures, screen);
+}
+
+void walls_textured(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    draw_walls(v, h, p->textures, p->screen);
+}
+
+// The visible rows of column c's slice: *top and the count.
+static i32 visible(const Column &c, const HeightTables *h, i32 *top)
+{
+    i32 rows = h->height[c.distance];
+    *top = (VIEW_H - rows) >> 1;
+    if (*top >= 0) return rows;
+    *top = 0;
+    return VIEW_H;
+}
+
+static const u8 FRAME *light_row(const Column &c, const WallPaint *p)
+{
+    return p->cmap + (((u32)c.distance >> p->shift) + (c.side & p->side_mask)) * 256;
+}
+
+void walls_textured_lit(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Column &c = v->col[i];
+        fix16_16 step = h->scale[c.distance];
+        i32 top = (VIEW_H - h->height[c.distance]) >> 1;
+        fix16_16 offset = top < 0 ? -top * step : 0;
+        i32 rows = visible(c, h, &top);
+        u8 FRAME *dst = p->screen + top * VIEW_W + i;
+        if (!c.style) {                                   // void, as draw_column
+            for (i32 r = 0; r < rows; ++r) dst[r * VIEW_W] = 0;
+            continue;
+        }
+        const u8 AUX *tex = p->textures + (u32)(c.style - 1) * TEXTURE_BYTES + c.texcol * TEX;
+        draw_slice_lit(dst, tex, rows, offset, step, light_row(c, p));
+    }
+}
+
+static void flat_column(u8 FRAME *dst, i32 rows, u8 color)
+{
+    for (i32 r = 0; r < rows; ++r) dst[r * VIEW_W] = color;
+}
+
+void walls_flat(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Column &c = v->col[i];
+        i32 top, rows = visible(c, h, &top);
+        flat_column(p->screen + top * VIEW_W + i, rows, p->flat[c.style]);
+    }
+}
+
+void walls_flat_lit(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Column &c = v->col[i];
+        i32 top, rows = visible(c, h, &top);
+        flat_column(p->screen + top * VIEW_W + i, rows, light_row(c, p)[p->flat[c.style]]);
+    }
 }

@@ -71,10 +71,12 @@ bool load_faces(Engine *e, const char *scene_file, bool *have_palette, Text *err
     return true;
 }
 
+// A scene with light (effects.h) gets the colormap after the faces.
 bool alloc_segments(Engine *e, Text *err)
 {
+    e->has_light = plan_for(e->scene.effects | e->room_for).light;
     if (plat::far_alloc(sizeof(TrigTables), &e->trig) && plat::far_alloc(STYLES * TEXTURE_BYTES, &e->textures) &&
-        plat::far_alloc(FRAME_SEGMENT_BYTES, &e->frame))
+        plat::far_alloc(e->has_light ? LIT_FRAME_SEGMENT_BYTES : FRAME_SEGMENT_BYTES, &e->frame))
         return true;
     return fail(err, "memory", "not enough free memory for the tables, textures and frame");
 }
@@ -90,17 +92,42 @@ ExitCode engine_load(Engine *e, const char *scene_file, Text *err)
     if (!alloc_segments(e, err)) return EXIT_MEMORY;
     bool have_palette = false;
     if (!load_textures(e, scene_file, &have_palette, err)) return EXIT_DATA;
-    if ((e->scene.effects & FX_FACE) && !load_faces(e, scene_file, &have_palette, err)) return EXIT_DATA;
+    if (plan_for(e->scene.effects).face && !load_faces(e, scene_file, &have_palette, err)) return EXIT_DATA;
     if (!have_palette) {
         fail(err, scene_file, "no texture gives a palette");
         return EXIT_DATA;
     }
+    plat::bind_aux(e->textures);
+    e->paint.flat[0] = 0;                                       // void
+    for (int st = 1; st <= STYLES; ++st)
+        e->paint.flat[st] = e->scene.texture[st][0] ? flat_color(aux_ptr<u8>(e->textures) + (u32)(st - 1) * TEXTURE_BYTES) : 0;
+    plat::bind_frame(e->frame);
+    for (u32 i = 0; i < SCREEN_BYTES; ++i) frame_ptr<u8>(e->frame)[i] = 0;   // no floorceil: black, not old memory
+    engine_plan(e, e->scene.effects);
     build_walls(e->scene.cells, &e->walls);
     build_heights(&e->heights, HEIGHT_SCALE_DEFAULT);
     plat::bind_aux(e->trig);
     build_trig(aux_ptr<TrigTables>(e->trig));
     e->pov = Pov{e->scene.start_x << 16, e->scene.start_y << 16, e->scene.start_angle};
     return EXIT_OK;
+}
+
+bool engine_plan(Engine *e, u32 effects)
+{
+    DrawPlan plan = plan_for(effects);
+    if (plan.light && !e->has_light) return false;
+    u8 kind = effects & FX_FOG ? 2 : 1;
+    if (plan.light && e->cmap_kind != kind) {
+        plat::bind_frame(e->frame);
+        build_colormap(frame_ptr<u8>(e->frame) + LIGHT_OFFSET, e->palette, kind == 2);
+        e->cmap_kind = kind;
+    }
+    e->plan = plan;
+    e->paint.textures = aux_ptr<u8>(e->textures);
+    e->paint.screen = frame_ptr<u8>(e->frame);
+    e->paint.cmap = frame_ptr<u8>(e->frame) + LIGHT_OFFSET;
+    plan_light(effects, &e->paint);
+    return true;
 }
 
 void engine_free(Engine *e)
@@ -129,10 +156,10 @@ void render_frame(Engine *e)
     e->times.cast += lap(&t);
     plat::bind_aux(e->textures);
     plat::bind_frame(e->frame);
-    u8 FRAME *screen = frame_ptr<u8>(e->frame);
-    draw_fill(&e->view, &e->heights, screen, e->scene.ceiling_color, e->scene.floor_color);
+    if (e->plan.fill)                                          // floorceil
+        draw_fill(&e->view, &e->heights, frame_ptr<u8>(e->frame), e->scene.ceiling_color, e->scene.floor_color);
     e->times.fill += lap(&t);
-    active_routines->draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    active_routines->walls[e->plan.walls](&e->view, &e->heights, &e->paint);   // the plan's drawer
     e->times.walls += lap(&t);
 }
 
@@ -144,7 +171,7 @@ void present_frame(Engine *e)
     plat::bind_frame(e->frame);
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     present_view(frame, aux_ptr<u8>(video));
-    if ((e->scene.effects & FX_FACE) && e->face + 1 != e->face_drawn) {     // only when it changes
+    if (e->plan.face && e->face + 1 != e->face_drawn) {        // face; only when it changes
         present_face(frame + FACE_OFFSET + e->face * FACE_BYTES, aux_ptr<u8>(video));
         e->face_drawn = e->face + 1;
     }

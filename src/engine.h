@@ -2,6 +2,7 @@
 // frame pipeline: cast (GenView) -> draw (DrawFrame) -> present.
 #pragma once
 #include "cast.h"
+#include "effects.h"
 #include "exitcode.h"
 #include "move.h"
 #include "scene.h"
@@ -25,7 +26,16 @@ struct Engine {
     StageTimes times = {};      // accumulated by render_frame / present_frame
     u8 precision = 0;           // /P: which GenView (variants.h; 0 = seed)
     Far fine = {0, 0};          // /P:fine's tables (variants.h), else unallocated
+    DrawPlan plan = {};         // the routines for the scene's effects (effects.h), set by engine_load
+    WallPaint paint = {};       // what the plan's wall drawer reads
+    u32 room_for = 0;           // effects engine_load makes room for besides the scene's (/SELFTEST: all)
+    bool has_light = false;     // the frame segment holds the colormap (LIGHT_OFFSET)
+    u8 cmap_kind = 0;           // what the colormap holds: 0 nothing yet, 1 darkness, 2 fog
 };
+
+// Chooses the plan for an effect set (once per scene; /SELFTEST goes
+// through several).  false if it needs the colormap and there is none.
+bool engine_plan(Engine *e, u32 effects);
 
 // Loads the scene and its textures and faces, builds the tables.  On error
 // returns EXIT_DATA or EXIT_MEMORY with a one-line message naming the file

@@ -264,6 +264,7 @@ int game_main(int argc, const char **argv)
         return 0;
     }
     reserve_memory(o.reserve_kb);
+    if (o.selftest) engine.room_for = FX_SHADING | FX_SIDELIGHT | FX_FOG;   // every plan's drawer (effects.h)
     ExitCode loaded = engine_load(&engine, o.scene ? o.scene : DEFAULT_SCENE, &err);
     if (loaded != EXIT_OK) quit(err, loaded);
     if (!variant_prepare(&engine, (Precision)o.precision, &err)) quit(err, EXIT_DATA);

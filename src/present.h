@@ -2,6 +2,7 @@
 // layout (once), the ScreenBuffer into the viewport at (20, 40), the face.
 #pragma once
 #include "config.h"
+#include "effects.h"
 #include "seg.h"
 
 // The frame segment (FRAME): ScreenBuffer, then the face frames (50x45 each,
@@ -10,6 +11,11 @@ constexpr u32 SCREEN_BYTES = VIEW_W * VIEW_H;
 constexpr u32 FACE_BYTES = FACE_W * FACE_H;
 constexpr u32 FACE_OFFSET = SCREEN_BYTES;
 constexpr u32 FRAME_SEGMENT_BYTES = FACE_OFFSET + FACE_FRAMES * FACE_BYTES;
+// Only for a plan with light (effects.h): the colormap and the asm lit
+// drawer's one-column buffer follow the faces.
+constexpr u32 LIGHT_OFFSET = FRAME_SEGMENT_BYTES;
+constexpr u32 LIGHT_BUFFER = LIGHT_OFFSET + LIGHT_BYTES;
+constexpr u32 LIT_FRAME_SEGMENT_BYTES = LIGHT_BUFFER + TEX;
 
 void present_layout(u8 AUX *video);
 void present_view(const u8 FRAME *screen, u8 AUX *video);

@@ -6,6 +6,7 @@
 // /C points it at the C++ set and /SELFTEST runs both side by side.
 #pragma once
 #include "cast.h"
+#include "effects.h"
 #include "tables.h"
 
 struct Routines {
@@ -13,6 +14,8 @@ struct Routines {
     void (*draw_walls)(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen);
     void (*fill_floor_ceiling)(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
+    // The render plan's wall drawers, by WallKind (effects.h, draw.h).
+    void (*walls[WALL_KINDS])(const View *v, const HeightTables *h, const WallPaint *p);
 };
 
 extern const Routines CPP_ROUTINES;     // src/routines.cpp

@@ -17,16 +17,17 @@ void mismatch(SelftestResult *r, Text &line)
 
 Text &log_column(Text &t, const char *name, const Column &c)
 {
-    return t.str(name).str(" {").num(c.style).chr(' ').num(c.texcol).chr(' ').num(c.distance).chr(' ').num(c.angle).chr('}');
+    return t.str(name).str(" {").num(c.style).chr(' ').num(c.texcol).chr(' ').num(c.distance).chr(' ').num(c.angle).chr(' ').num(c.side).chr('}');
 }
 
-View ref_view, test_view;                 // ~1.5 KB each: static, not on the stack
+View ref_view;                            // ~1.9 KB: static, not on the stack (test's View is e->view)
 
 // One whole View (VIEW_W rays, each both axis rays and the corrected
 // distance) from (x, y) looking at `a`, by ref and by test; a View that
 // differs is one mismatch, described by its first differing column.
-void view_case(const Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
+void view_case(Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
 {
+    View &test_view = e->view;
     const TrigTables AUX *t = aux_ptr<TrigTables>(e->trig);
     ref.gen_view(&e->walls, t, x, y, a, &ref_view);
     test.gen_view(&e->walls, t, x, y, a, &test_view);
@@ -35,7 +36,9 @@ void view_case(const Engine *e, const Routines &ref, const Routines &test, i32 x
     line.str("view ").num(x).chr(' ').num(y).chr(' ').num(a).chr(':');
     for (int i = 0; i < VIEW_W; ++i) {
         const Column &p = ref_view.col[i], &q = test_view.col[i];
-        if (p.style == q.style && p.texcol == q.texcol && p.distance == q.distance && p.angle == q.angle) continue;
+        if (p.style == q.style && p.texcol == q.texcol && p.distance == q.distance && p.angle == q.angle && p.side == q.side &&
+            p.pad == q.pad)
+            continue;
         log_column(log_column(line.str(" column ").num(i), " ref", p), " test", q);
         return mismatch(r, line);
     }
@@ -64,7 +67,9 @@ bool same_view(const View &a, const View &b)
     if (a.farthest != b.farthest) return false;
     for (int i = 0; i < VIEW_W; ++i) {
         const Column &p = a.col[i], &q = b.col[i];
-        if (p.style != q.style || p.texcol != q.texcol || p.distance != q.distance || p.angle != q.angle) return false;
+        if (p.style != q.style || p.texcol != q.texcol || p.distance != q.distance || p.angle != q.angle || p.side != q.side ||
+            p.pad != q.pad)
+            return false;
     }
     return true;
 }
@@ -87,7 +92,7 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     const u8 FRAME *face = screen + FACE_OFFSET + e->face * FACE_BYTES;
     u8 AUX *view = aux_ptr<u8>(video) + VIEW_Y * SCREEN_W + VIEW_X;
     u8 AUX *face_view = aux_ptr<u8>(video) + FACE_Y * SCREEN_W + FACE_X;
-    bool has_face = e->scene.effects & FX_FACE;
+    bool has_face = e->plan.face;
     active_routines = &ref;
     render_frame(e);
     e->face_drawn = 0;                    // present the face whether or not it changed
@@ -122,7 +127,7 @@ void walls_case(Engine *e, const Routines &ref, const Routines &test, int k, Sel
     for (int i = 0; i < VIEW_W; ++i) {
         i32 d = k * VIEW_W + i;
         e->view.col[i] = Column{(u8)((i + k) % (STYLES + 1)), (u8)((i * 7 + k) % TEX),
-                                (u16)(d > MAX_DISTANCE ? MAX_DISTANCE : d), (i16)i};
+                                (u16)(d > MAX_DISTANCE ? MAX_DISTANCE : d), (i16)i, (u8)(i / 3 % 2), 0};
     }
     Far video = plat::video_mem();
     u8 FRAME *screen = frame_ptr<u8>(e->frame);
@@ -130,21 +135,21 @@ void walls_case(Engine *e, const Routines &ref, const Routines &test, int k, Sel
     plat::bind_frame(e->frame);
     plat::bind_aux(e->textures);
     pattern(screen);
-    ref.draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    ref.walls[e->plan.walls](&e->view, &e->heights, &e->paint);
     plat::bind_aux(video);
     ref.blit(screen, VIEW_W, view, VIEW_W, VIEW_H);
     plat::bind_aux(e->textures);
     pattern(screen);
-    test.draw_walls(&e->view, &e->heights, aux_ptr<u8>(e->textures), screen);
+    test.walls[e->plan.walls](&e->view, &e->heights, &e->paint);
     plat::bind_aux(video);
     Text what;
-    what.str("walls ").num(k).str(" scale ").num(e->heights.height_scale);
+    what.str("walls ").num(k).str(" kind ").num(e->plan.walls).str(" scale ").num(e->heights.height_scale);
     frame_check(r, e->pov, what.c_str(), differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
     ++r->frames;
 }
 }  // namespace
 
-void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
+void selftest_rays(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
 {
     plat::bind_aux(e->trig);
     static const i32 offsets[][2] = {{CELL / 2, CELL / 2}, {0, CELL / 2}, {CELL / 2, 0}, {0, 0}, {17, 45}, {63, 1}};
@@ -157,10 +162,21 @@ void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, S
         }
 }
 
-void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r)
+namespace {
+// The effect sets /SELFTEST goes through after the scene's own: each of the
+// plan's wall drawers, with and without floorceil and face.
+const u32 SETS[] = {
+    FX_TEXTURES | FX_FLOORCEIL | FX_FACE,                       // the default
+    FX_FLOORCEIL | FX_FACE,                                     // flat
+    FX_TEXTURES | FX_FLOORCEIL | FX_SHADING | FX_SIDELIGHT | FX_FACE,
+    FX_TEXTURES | FX_FLOORCEIL | FX_SHADING,
+    FX_TEXTURES | FX_SIDELIGHT,
+    FX_FLOORCEIL | FX_SHADING | FX_SIDELIGHT,                  // flat lit
+    FX_TEXTURES | FX_FLOORCEIL | FX_FOG | FX_FACE,
+};
+
+void frames_under(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r)
 {
-    const Routines *was = active_routines;
-    Pov start = e->pov;
     i32 cell = 0;
     for (int n = 0; n < count; ++n) {
         do cell = (cell + CELL_STRIDE) % (MAP_CELLS * MAP_CELLS);
@@ -170,6 +186,11 @@ void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int c
         e->face = n % FACE_FRAMES;
         frame_case(e, ref, test, r);
     }
+}
+
+// The 27 draw_walls frames under the current plan's wall drawer.
+void walls_under(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
+{
     i32 scale = e->heights.height_scale;
     const i32 scales[] = {scale, HEIGHT_SCALE_MAX, HEIGHT_SCALE_MIN};
     for (i32 s : scales) {
@@ -177,6 +198,26 @@ void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int c
         for (int k = 0; k * VIEW_W <= MAX_DISTANCE; ++k) walls_case(e, ref, test, k, r);
     }
     build_heights(&e->heights, scale);
+}
+}  // namespace
+
+void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r)
+{
+    const Routines *was = active_routines;
+    Pov start = e->pov;
+    u32 own = e->scene.effects;
+    bool walled[WALL_KINDS] = {};
+    engine_plan(e, own);
+    frames_under(e, ref, test, count, r);
+    walls_under(e, ref, test, r);
+    walled[e->plan.walls] = true;
+    for (u32 set : SETS) {
+        if (set == own || !engine_plan(e, set)) continue;     // lit sets need the colormap (Engine::room_for)
+        frames_under(e, ref, test, count / 6, r);
+        if (!walled[e->plan.walls]) walls_under(e, ref, test, r);
+        walled[e->plan.walls] = true;
+    }
+    engine_plan(e, own);
     e->pov = start;
     active_routines = was;
 }

@@ -17,13 +17,17 @@ struct SelftestResult {
 // Views from POVs every 8 cells over the whole map (cell centres, x and y
 // boundaries, grid corners and off-grid points), six per POV so that their
 // fans cover all 1440 angles (the axes and diagonals, and either side of
-// them, included).
-void selftest_rays(const Engine *e, const Routines &ref, const Routines &test, SelftestResult *r);
+// them, included).  Overwrites e->view (test's Views).
+void selftest_rays(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r);
 
 // `count` frames from POVs spread over the scene's open cells; each is
 // drawn and presented by ref, then by test.  Then 27 draw_walls frames over
 // synthetic Views with every slice height, at the scene's, the largest and
-// the smallest height scale (it is restored).  Needs video memory (mode 13h in
+// the smallest height scale (it is restored).  All this under the scene's
+// render plan (effects.h), then count / 6 frames under each other effect set
+// of selftest.cpp's SETS that the engine can plan (the lit ones need the
+// colormap: Engine::room_for), with the 27 wall frames for each wall drawer
+// not yet covered.  The scene's plan is restored.  Needs video memory (mode 13h in
 // DOS); leaves active_routines as it found it.
 void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r);
 

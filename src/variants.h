@@ -58,7 +58,7 @@ inline i32 finish_column(View *v, int i, u8 style, u8 texcol, i32 raw_distance, 
     i32 d = !style ? MAX_DISTANCE - 1
                    : raw_distance < MIN_DISTANCE ? MIN_DISTANCE
                                                  : raw_distance >= MAX_DISTANCE ? MAX_DISTANCE - 1 : raw_distance;
-    v->col[i] = Column{style, texcol, (u16)d, (i16)angle_q};
+    v->col[i] = Column{style, texcol, (u16)d, (i16)angle_q, 0, 0};   // side: not told (sidelight sees X walls)
     if (raw) raw[i] = style ? raw_distance : 0x7FFFFFFF;
     return d;
 }

@@ -149,7 +149,29 @@ def demo():
         "zig-zag in the south-west ends in doors.  Brick encloses everything.",
         "The start looks east down the north corridor.",
     ]
-    return scene_text(header, "Demo maze", (3, 4, 0), "textures floorceil shading sidelight face", m)
+    return scene_text(header, "Demo maze", (3, 4, 0), DEMO_EFFECTS, m), m
+
+
+DEMO_EFFECTS = "textures floorceil face"
+# The demo maze under other effect sets (docs/effects.md): same map and start,
+# another effects line.  8.3 name, what it shows, effects.
+DEMO_SETS = [
+    ("DEMOFLAT.SCN", "flat-coloured walls (no textures)", "floorceil face"),
+    ("DEMOSHAD.SCN", "distance shading", "textures floorceil shading face"),
+    ("DEMOSIDE.SCN", "Y walls one light level darker", "textures floorceil sidelight face"),
+    ("DEMOLIT.SCN", "shading and sidelight", "textures floorceil shading sidelight face"),
+    ("DEMOFLSH.SCN", "flat walls with shading and sidelight", "floorceil shading sidelight face"),
+    ("DEMOFOG.SCN", "walls fading into grey fog", "textures floorceil fog face"),
+    ("DEMOBARE.SCN", "textured walls only: no floor or ceiling fill, no face", "textures"),
+]
+
+
+def demo_set(name, what, effects, m):
+    header = [
+        "%s -- the demo maze (DEMO.SCN's map and start) with %s:" % (name, what),
+        "effects %s.  Written by tools/mkscenes.py; see docs/effects.md." % effects,
+    ]
+    return scene_text(header, "Demo maze", (3, 4, 0), effects, m)
 
 
 def hard():
@@ -185,7 +207,10 @@ def hard():
 
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "data")
-    for name, text in (("FIG1.SCN", fig1()), ("DEMO.SCN", demo()), ("HARD.SCN", hard())):
+    demo_text, demo_map = demo()
+    scenes = [("FIG1.SCN", fig1()), ("DEMO.SCN", demo_text), ("HARD.SCN", hard())]
+    scenes += [(name, demo_set(name, what, fx, demo_map)) for name, what, fx in DEMO_SETS]
+    for name, text in scenes:
         with open(os.path.join(out, name), "w", newline="\n") as f:
             f.write(text)
 

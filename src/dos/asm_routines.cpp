@@ -3,6 +3,7 @@
 #include "../routines.h"
 #include "../draw.h"
 #include "../platform.h"
+#include "../present.h"
 
 extern "C" {
 void asm_gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
@@ -10,13 +11,20 @@ void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8
 void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
 void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
 void asm_copy_far(u16 seg, u16 off, const u8 *src, u16 n);
+void asm_walls_lit(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen, const u8 FRAME *cmap,
+                   u32 shift, u32 side_mask);
+void asm_walls_flat(const View *v, const i16 *height, const u8 *flat, u8 FRAME *screen);
+void asm_walls_flat_lit(const View *v, const i16 *height, const u8 *flat, u8 FRAME *screen, const u8 FRAME *cmap,
+                        u32 shift, u32 side_mask);
 extern u32 asm_scalers[VIEW_H + 1];   // far (segment << 16 | offset) of the scaler per height
 }
 
 // The layouts asm/cast.asm and asm/draw.asm assume.
-static_assert(sizeof(Column) == 6 && __builtin_offsetof(Column, distance) == 2 && __builtin_offsetof(Column, angle) == 4,
+static_assert(sizeof(Column) == 8 && __builtin_offsetof(Column, distance) == 2 && __builtin_offsetof(Column, angle) == 4 &&
+                  __builtin_offsetof(Column, side) == 6,
               "Column layout");
-static_assert(__builtin_offsetof(View, farthest) == VIEW_W * 6, "View layout");
+static_assert(__builtin_offsetof(View, farthest) == VIEW_W * 8, "View layout");
+static_assert(LIGHT_BUFFER == 44658 && LIGHT_BUFFER + TEX <= 0x10000, "asm/draw.asm: LIGHT_BUFFER");
 static_assert(__builtin_offsetof(WallMaps, ywall) == WALLMAP_SIZE, "WallMaps layout");
 static_assert(__builtin_offsetof(TrigTables, xstep_y) == 2 * ANGLES * 4 &&
                   __builtin_offsetof(TrigTables, view_cos) == 6 * ANGLES * 4,
@@ -83,15 +91,38 @@ bool steps_as_assumed(const HeightTables *h)
     return true;
 }
 
-void walls_asm(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen)
+// The scalers can serve these heights (built at the first textured frame).
+bool scalers_usable(const HeightTables *h)
 {
     if (h->height_scale != checked_scale) {
         usable = steps_as_assumed(h) && (segment.seg || build());
         checked_scale = h->height_scale;
     }
-    if (usable) asm_draw_walls(v, h->height, textures, screen);
+    return usable;
+}
+
+void walls_asm(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen)
+{
+    if (scalers_usable(h)) asm_draw_walls(v, h->height, textures, screen);
     else draw_walls(v, h, textures, screen);
+}
+
+// The render plan's drawers (effects.h).
+void textured_asm(const View *v, const HeightTables *h, const WallPaint *p) { walls_asm(v, h, p->textures, p->screen); }
+
+void textured_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    if (scalers_usable(h)) asm_walls_lit(v, h->height, p->textures, p->screen, p->cmap, p->shift, p->side_mask);
+    else walls_textured_lit(v, h, p);
+}
+
+void flat_asm(const View *v, const HeightTables *h, const WallPaint *p) { asm_walls_flat(v, h->height, p->flat, p->screen); }
+
+void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    asm_walls_flat_lit(v, h->height, p->flat, p->screen, p->cmap, p->shift, p->side_mask);
 }
 }  // namespace
 
-const Routines FAST_ROUTINES = {asm_gen_view, walls_asm, asm_fill_floor_ceiling, asm_blit};
+const Routines FAST_ROUTINES = {asm_gen_view, walls_asm, asm_fill_floor_ceiling, asm_blit,
+                                {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};

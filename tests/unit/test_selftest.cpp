@@ -11,9 +11,10 @@ namespace {
 
 struct Loaded {
     std::unique_ptr<Engine> e = std::make_unique<Engine>();
-    Loaded()
+    explicit Loaded(u32 room_for = 0)
     {
         Text err;
+        e->room_for = room_for;
         std::string path = std::string(RC_SOURCE_DIR) + "/data/DEMO.SCN";
         EXPECT_EQ(engine_load(e.get(), path.c_str(), &err), EXIT_OK) << err.c_str();
     }
@@ -36,12 +37,28 @@ void bad_farthest(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, V
 
 // One wrong pixel at the top of column 100's slice when it has an odd
 // number of rows.
-void bad_draw_walls(const View *v, const HeightTables *h, const u8 *textures, u8 *screen)
+void spoil_column_100(const View *v, const HeightTables *h, u8 *screen)
 {
-    draw_walls(v, h, textures, screen);
     i32 rows = h->height[v->col[100].distance];
     if (rows & 1 && rows < VIEW_H) screen[(VIEW_H - rows) / 2 * VIEW_W + 100] ^= 1;
 }
+
+void bad_draw_walls(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    walls_textured(v, h, p);
+    spoil_column_100(v, h, p->screen);
+}
+
+void bad_lit_walls(const View *v, const HeightTables *h, const WallPaint *p)
+{
+    walls_textured_lit(v, h, p);
+    spoil_column_100(v, h, p->screen);
+}
+
+// The flat drawer that forgets the light: right only where the row is 0.
+void unlit_flat(const View *v, const HeightTables *h, const WallPaint *p) { walls_flat(v, h, p); }
+
+constexpr u32 ALL_LIGHT = FX_SHADING | FX_SIDELIGHT | FX_FOG;
 
 // Drops the last byte of each row of the face.
 void bad_blit(const u8 *src, u32 stride, u8 *dst, i32 width, i32 rows)
@@ -51,14 +68,49 @@ void bad_blit(const u8 *src, u32 stride, u8 *dst, i32 width, i32 rows)
 
 TEST(Selftest, ReferenceAgainstItselfFindsNothing)
 {
-    Loaded l;
+    Loaded l(ALL_LIGHT);
     SelftestResult r;
     selftest_rays(l.e.get(), CPP_ROUTINES, CPP_ROUTINES, &r);
     selftest_frames(l.e.get(), CPP_ROUTINES, CPP_ROUTINES, 50, &r);
     EXPECT_GE(r.rays, 10000u);
-    EXPECT_EQ(r.frames, 77u);                       // 50 + 3 x 9 draw_walls frames
+    // the scene's set: 50 + 3 x 9 draw_walls frames; six more sets of 8
+    // frames, three of them with a new wall drawer (27 each)
+    EXPECT_EQ(r.frames, 77u + 6 * 8 + 3 * 27);
     EXPECT_EQ(r.mismatches, 0u);
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 77 frames, 0 mismatches\n");
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 206 frames, 0 mismatches\n");
+    EXPECT_EQ(l.e->plan.walls, WALLS_TEXTURED);      // the scene's plan again
+}
+
+TEST(Selftest, WithoutTheColormapOnlyUnlitSets)
+{
+    Loaded l;
+    SelftestResult r;
+    selftest_frames(l.e.get(), CPP_ROUTINES, CPP_ROUTINES, 12, &r);
+    EXPECT_EQ(r.frames, 12u + 27 + 2 + 27);          // the default, then flat
+    EXPECT_EQ(r.mismatches, 0u);
+}
+
+TEST(Selftest, CatchesAWrongLitDrawer)
+{
+    Loaded l(ALL_LIGHT);
+    Routines bad = CPP_ROUTINES;
+    bad.walls[WALLS_TEXTURED_LIT] = bad_lit_walls;
+    SelftestResult r;
+    selftest_frames(l.e.get(), CPP_ROUTINES, bad, 0, &r);
+    EXPECT_GT(r.mismatches, 0u);
+    EXPECT_NE(std::string(r.first.c_str()).find(": walls 1 kind 1 scale 10000, 1 bytes differ"), std::string::npos)
+        << r.first.c_str();
+}
+
+TEST(Selftest, CatchesAFlatDrawerWithoutLight)
+{
+    Loaded l(ALL_LIGHT);
+    Routines bad = CPP_ROUTINES;
+    bad.walls[WALLS_FLAT_LIT] = unlit_flat;
+    SelftestResult r;
+    selftest_frames(l.e.get(), CPP_ROUTINES, bad, 60, &r);
+    EXPECT_GT(r.mismatches, 0u);
+    EXPECT_NE(std::string(r.first.c_str()).find(": draw, "), std::string::npos) << r.first.c_str();
 }
 
 TEST(Selftest, CatchesAWrongGenView)
@@ -101,7 +153,7 @@ TEST(Selftest, CatchesWrongWallsAlone)
 {
     Loaded l;
     Routines bad = CPP_ROUTINES;
-    bad.draw_walls = bad_draw_walls;
+    bad.walls[WALLS_TEXTURED] = bad_draw_walls;
     SelftestResult r;
     selftest_frames(l.e.get(), CPP_ROUTINES, bad, 60, &r);
     EXPECT_GT(r.mismatches, 0u);
@@ -113,12 +165,12 @@ TEST(Selftest, WallsFramesCatchAWrongSlice)
 {
     Loaded l;
     Routines bad = CPP_ROUTINES;
-    bad.draw_walls = bad_draw_walls;
+    bad.walls[WALLS_TEXTURED] = bad_draw_walls;
     SelftestResult r;
     selftest_frames(l.e.get(), CPP_ROUTINES, bad, 0, &r);
-    EXPECT_EQ(r.frames, 27u);
+    EXPECT_EQ(r.frames, 27u + 27);                  // the scene's drawer, then flat's
     EXPECT_GT(r.mismatches, 0u);
-    EXPECT_NE(std::string(r.first.c_str()).find(": walls 1 scale 10000, 1 bytes differ"), std::string::npos)
+    EXPECT_NE(std::string(r.first.c_str()).find(": walls 1 kind 0 scale 10000, 1 bytes differ"), std::string::npos)
         << r.first.c_str();
     EXPECT_EQ(l.e->heights.height_scale, 10000);    // restored
 }
