@@ -10,8 +10,8 @@
 const fs = require("fs");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { parseArgs } = require("util");
 const harness = require("../lib");
+const { goldenArgs } = require("../lib/goldenargs");
 const { writeDiffPage } = require("../lib/diffpage");
 
 const ROOT = path.resolve(__dirname, "../../..");
@@ -70,16 +70,7 @@ function update(o) {
 }
 
 async function main() {
-  const { values: o, positionals: [mode] } = parseArgs({
-    allowPositionals: true,
-    options: {
-      host: { type: "string", default: path.join(ROOT, "build/raycastr-host") },
-      exe: { type: "string", default: path.join(ROOT, "build/RAYCASTR.EXE") },
-      data: { type: "string", default: path.join(ROOT, "build/data") },
-      emulator: { type: "string", default: "dosbox-x" }, extra: { type: "string", default: "" },
-      out: { type: "string", default: path.join(ROOT, "build/golden-diff") },
-    },
-  });
+  const { mode, o } = goldenArgs(ROOT, "golden-diff");
   const t0 = Date.now();
   if (mode === "update") return update(o);
   if (mode !== "host" && mode !== "dos") throw new Error("usage: golden.js host|dos|update [options]");

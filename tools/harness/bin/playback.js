@@ -14,8 +14,8 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { parseArgs } = require("util");
 const harness = require("../lib");
+const { goldenArgs } = require("../lib/goldenargs");
 const { writeDiffPage } = require("../lib/diffpage");
 const { inBox } = require("../lib/screen");
 
@@ -77,16 +77,7 @@ function shotsOfLog(o, log, names) {
 }
 
 async function main() {
-  const { values: o, positionals: [mode] } = parseArgs({
-    allowPositionals: true,
-    options: {
-      host: { type: "string", default: path.join(ROOT, "build/raycastr-host") },
-      exe: { type: "string", default: path.join(ROOT, "build/RAYCASTR.EXE") },
-      data: { type: "string", default: path.join(ROOT, "build/data") },
-      emulator: { type: "string", default: "dosbox-x" }, extra: { type: "string", default: "" },
-      out: { type: "string", default: path.join(ROOT, "build/playback-diff") },
-    },
-  });
+  const { mode, o } = goldenArgs(ROOT, "playback-diff");
   const t0 = Date.now();
   const failures = [];
   const check = (ok, what) => { console.log(`${ok ? "ok  " : "FAIL"} ${what}`); if (!ok) failures.push(what); };
