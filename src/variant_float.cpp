@@ -63,7 +63,7 @@ void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *ra
         i32 d = style ? (perp < 1e9 ? (i32)(perp + 0.5) : 0x7FFFFFFE) : 0;
         i32 qa = angle + variant_quarter_offset(i);
         qa = qa < 0 ? qa + ANGLES : qa >= ANGLES ? qa - ANGLES : qa;
-        d = finish_column(v, i, style, col, d, qa, raw);
+        d = finish_column(v, i, style, col, style && !(hx.face && (!hy.face || hx.t <= hy.t)), d, qa, raw);
         if (d > v->farthest) v->farthest = d;
     }
 }

@@ -223,7 +223,8 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
             col = (u8)((hy.cross >> 16) & (TEX - 1));
             style = hy.face, len = ly, col = south ? (u8)(TEX - 1 - col) : col;
         }
-        i32 d = finish_column(v, i, style, col, style ? perp_units(len, f->view_cos[i]) : 0, fine_to_quarter(a), raw);
+        bool y_wall = style && !(hx.face && lx <= ly);
+        i32 d = finish_column(v, i, style, col, y_wall, style ? perp_units(len, f->view_cos[i]) : 0, fine_to_quarter(a), raw);
         if (d > v->farthest) v->farthest = d;
     }
 }
@@ -258,6 +259,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
         }
         u8 style = 0, col = 0;
         i32 perp = 0;
+        bool y_wall = false;
         for (;;) {
             if (side_x < side_y) {
                 if (side_x >= FAR_LIMIT) break;
@@ -278,6 +280,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
                 if (f) {
                     if (f == EDGE) break;
                     perp = side_y;
+                    y_wall = true;
                     fix16_16 cross = fits32(((i64)x << 16) + (((i64)perp * rdx) >> 16));
                     col = (u8)((cross >> 16) & (TEX - 1));
                     style = f, col = south ? (u8)(TEX - 1 - col) : col;
@@ -289,7 +292,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
         }
         i32 qa = angle + quarter_offset[i];
         qa = qa < 0 ? qa + ANGLES : qa >= ANGLES ? qa - ANGLES : qa;
-        i32 d = finish_column(v, i, style, col, (perp + 0x8000) >> 16, qa, raw);
+        i32 d = finish_column(v, i, style, col, y_wall, (perp + 0x8000) >> 16, qa, raw);
         if (d > v->farthest) v->farthest = d;
     }
 }

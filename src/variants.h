@@ -52,13 +52,14 @@ i32 variant_quarter_offset(int i);
 bool variant_prepare(Engine *e, Precision p, Text *err);
 void variant_frame(Engine *e);
 
-// The shared ending of a column: clamps, Column, farthest.
-inline i32 finish_column(View *v, int i, u8 style, u8 texcol, i32 raw_distance, i32 angle_q, i32 *raw)
+// The shared ending of a column: clamps, Column, farthest.  y_wall: the hit
+// is on a wall of constant y (sidelight darkens those).
+inline i32 finish_column(View *v, int i, u8 style, u8 texcol, bool y_wall, i32 raw_distance, i32 angle_q, i32 *raw)
 {
     i32 d = !style ? MAX_DISTANCE - 1
                    : raw_distance < MIN_DISTANCE ? MIN_DISTANCE
                                                  : raw_distance >= MAX_DISTANCE ? MAX_DISTANCE - 1 : raw_distance;
-    v->col[i] = Column{style, texcol, (u16)d, (i16)angle_q, 0, 0};   // side: not told (sidelight sees X walls)
+    v->col[i] = Column{style, texcol, (u16)d, (i16)angle_q, (u8)(style && y_wall), 0};
     if (raw) raw[i] = style ? raw_distance : 0x7FFFFFFF;
     return d;
 }

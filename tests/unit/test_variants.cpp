@@ -139,3 +139,26 @@ INSTANTIATE_TEST_SUITE_P(All, Hard, ::testing::Values(PREC_SEED, PREC_FINE, PREC
                          [](const auto &info) { return std::string(PRECISION_NAMES[info.param]); });
 
 }  // namespace
+
+// Column.side (sidelight): every variant marks a hit on a wall of constant
+// y, as the exact hit of the ray it means to cast says, except at a tie (a
+// ray through a grid corner, the other wall as near).
+TEST(Variants, SideIsTheExactRaysWall)
+{
+    const World &w = worlds().w[0];
+    for (Precision p : {PREC_SEED, PREC_FINE, PREC_DDA, PREC_FLOAT}) {
+        int hits = 0;
+        for (const HardCase &hc : hard_cases()) {
+            View v;
+            run(p, w, hc.x, hc.y, hc.angle, &v, nullptr);
+            for (int i = 0; i < VIEW_W; ++i) {
+                Exact e = exact(w, hc.x, hc.y, intended(p, w, hc.angle, i));
+                bool tie = e.other_length >= 0 && std::fabs(e.other_length - e.length) < 1e-3 * e.length + 0.5;
+                if (!v.col[i].style || !e.style || tie) continue;
+                ++hits;
+                ASSERT_EQ(v.col[i].side, e.x_wall ? 0 : 1) << PRECISION_NAMES[p] << " " << hc.x << "," << hc.y << " col " << i;
+            }
+        }
+        EXPECT_GT(hits, 10000) << PRECISION_NAMES[p];
+    }
+}
