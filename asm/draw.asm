@@ -77,22 +77,7 @@ asm_draw_walls:
         pop     ebx
         pop     ebp
         o32 ret
-; void: rows = height[d], clipped to VIEW_H, centred, all 0
-@@void: shr     bp,2                    ; bp = rows
-        mov     ax,VIEW_H               ; top = (VIEW_H - rows) >> 1
-        sub     ax,bp
-        sar     ax,1
-        jns     short @@vtop            ; top < 0: rows = VIEW_H, top = 0
-        xor     ax,ax
-        mov     bp,VIEW_H
-@@vtop: imul    si,ax,VIEW_W            ; si = screen + top * VIEW_W + i
-        add     si,di
-        test    bp,bp                   ; for (r = top; r < top + rows; ++r)
-        jz      short @@next
-@@vrow: mov     byte [gs:si],0          ;   screen[r * VIEW_W + i] = 0
-        add     si,VIEW_W
-        dec     bp
-        jnz     short @@vrow
+@@void: call    void_slice              ; nothing hit: the slice is void
         jmp     short @@next
 
 @@clip: call    clipped                 ; the slice, clipped to the view
@@ -227,23 +212,30 @@ asm_walls_lit:
         o32 ret
 @@clip: call    clipped                 ; the slice, clipped to the view
         jmp     short @@back
-; void: rows = height[d], clipped to VIEW_H, centred, all 0 (as asm_draw_walls)
-@@void: shr     bp,2                    ; bp = rows
+@@void: call    void_slice              ; nothing hit: the slice is void
+        jmp     short @@next
+
+;---------------------------------------------------------------------------
+; void_slice: a column whose ray hit nothing (draw_column's void): rows =
+; bp / 4 = height[d] clipped to VIEW_H and centred, all colour 0.
+; gs:di = screen + column.  Clobbers ax, bp, si.
+void_slice:
+        shr     bp,2                    ; bp = rows
         mov     ax,VIEW_H               ; top = (VIEW_H - rows) >> 1
         sub     ax,bp
         sar     ax,1
-        jns     short @@vtop            ; top < 0: rows = VIEW_H, top = 0
+        jns     short @@top             ; top < 0: rows = VIEW_H, top = 0
         xor     ax,ax
         mov     bp,VIEW_H
-@@vtop: imul    si,ax,VIEW_W            ; si = screen + top * VIEW_W + i
+@@top:  imul    si,ax,VIEW_W            ; si = screen + top * VIEW_W + i
         add     si,di
         test    bp,bp                   ; for (r = top; r < top + rows; ++r)
-        jz      short @@next
-@@vrow: mov     byte [gs:si],0          ;   screen[r * VIEW_W + i] = 0
+        jz      short @@done
+@@row:  mov     byte [gs:si],0          ;   screen[r * VIEW_W + i] = 0
         add     si,VIEW_W
         dec     bp
-        jnz     short @@vrow
-        jmp     short @@next
+        jnz     short @@row
+@@done: ret
 
 ; extern "C" void asm_walls_flat(const View *v, const i16 *height,
 ;     const u8 *flat, u8 FRAME *screen)
