@@ -5,6 +5,7 @@ BITS 16
 CPU 386
 
 global asm_draw_walls, asm_fill_floor_ceiling, asm_copy_far, asm_scalers
+global asm_clipped, asm_clipped_seg
 global asm_walls_lit, asm_walls_flat, asm_walls_flat_lit
 
 VIEW_W  equ 240                         ; ScreenBuffer stride
@@ -14,9 +15,13 @@ COL_SIDE equ 6                          ; offsetof(Column, side)
 LIGHT_BUFFER equ 44658                  ; present.h: the lit drawer's column buffer in FRAME
 TEX_BYTES equ 4096                      ; one 64 x 64 texture
 TEX     equ 64                          ; texels a column
+MAX_HEIGHT equ 1024                     ; config.h: the tallest slice
 
 section .bss
 asm_scalers: resd VIEW_H+1              ; u32 asm_scalers[rows]: far (offset, segment) of each scaler
+asm_clipped: resw MAX_HEIGHT-VIEW_H     ; u16 asm_clipped[rows-VIEW_H-1]: offset of a clipped scaler, 0: none
+cfar:   resw 1                          ; far pointer being called: offset (asm_clipped[...])
+asm_clipped_seg: resw 1                 ;   and segment (u16 asm_clipped_seg: the clipped scalers')
 wend:   resw 1                          ; &v->col[VIEW_W]
 htab:   resw 1                          ; the height table (lit and flat drawers)
 tbase:  resw 1                          ; textures - TEX_BYTES (asm_walls_lit)
@@ -34,8 +39,9 @@ section .text
 ; stores the slice's rows, clipped and centred, texel (offset + r * step)
 ; >> 16 loaded only when it changes -- about one instruction a pixel --
 ; and returns with RETF; it changes al only.  Slices taller than the view
-; (close walls) go through `clipped` below instead (3 instructions a pixel:
-; compiling them too would take another ~60 KB of memory).
+; (close walls) go through `clip_slice`: their own compiled scaler from the
+; one 64 KB segment of clipped scalers, or `clipped` for a height that did
+; not fit there.
 asm_draw_walls:
         push    ebp
         push    ebx
@@ -65,7 +71,7 @@ asm_draw_walls:
         mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
         add     si,ax
         add     si,dx
-        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped, not compiled
+        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped
         ja      short @@clip
         call    far [bp+asm_scalers]    ; asm_scalers[rows](): the slice (ss = ds)
 @@next: inc     di                      ; ++i
@@ -80,14 +86,28 @@ asm_draw_walls:
 @@void: call    void_slice              ; nothing hit: the slice is void
         jmp     short @@next
 
-@@clip: call    clipped                 ; the slice, clipped to the view
+@@clip: call    clip_slice              ; the slice, clipped to the view
         jmp     short @@next
 
-; A slice taller than the view (rows = bp / 4 > VIEW_H), as draw_column +
-; draw_slice draw it: step = (TEX << 16) / rows (= scale[d], which
-; src/dos/asm_routines.cpp checks), top = (VIEW_H - rows) >> 1 < 0, texel
-; offset -top * step, VIEW_H rows.  fs:si = texture column, gs:di =
-; screen + i.  Changes eax only.
+; A slice taller than the view (rows = bp / 4 > VIEW_H): its compiled
+; scaler asm_clipped[rows - VIEW_H - 1] in segment asm_clipped_seg, or if
+; that is 0 (no room for it at this height scale) `clipped`.  fs:si =
+; texture column, gs:di = screen + i.  Changes eax only.
+clip_slice:
+        shr     bp,1                    ; bp = rows * 2
+        mov     ax,[bp+asm_clipped-(VIEW_H+1)*2] ; ax = asm_clipped[rows - VIEW_H - 1] (ss = ds)
+        add     bp,bp                   ; bp = rows * 4 again
+        test    ax,ax                   ; 0: not compiled, `clipped` draws it
+        jz      short clipped           ;   (and returns to our caller)
+        mov     [cfar],ax               ; cfar = asm_clipped_seg:ax
+        call    far [cfar]              ; the clipped scaler: the slice
+        ret
+
+; A slice taller than the view (rows = bp / 4 > VIEW_H) whose height has
+; no compiled scaler, as draw_column + draw_slice draw it: step = (TEX <<
+; 16) / rows (= scale[d], which src/dos/asm_routines.cpp checks), top =
+; (VIEW_H - rows) >> 1 < 0, texel offset -top * step, VIEW_H rows.
+; fs:si = texture column, gs:di = screen + i.  Changes eax only.
 ;
 ; The 16.16 offset is kept rotated, EBX = fraction:integer, so BX is the
 ; texel index with no shift.  The fraction half runs one step ahead: its
@@ -136,7 +156,7 @@ clipped:
 ; walls_textured_lit (src/draw.cpp): each slice through its colormap row
 ; (distance >> shift) + (side & side_mask).  Per column the 64 texels of
 ; the texture column are translated through the row into LIGHT_BUFFER (in
-; FRAME) and the same compiled scaler (or `clipped`) then draws from there
+; FRAME) and the same compiled scaler (or `clip_slice`) then draws from there
 ; with FS = FRAME: the scaled pixels equal row[texcol[t]].
 asm_walls_lit:
         push    ebp
@@ -195,7 +215,7 @@ asm_walls_lit:
         mov     ax,gs
         mov     fs,ax
         mov     si,LIGHT_BUFFER
-        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped, not compiled
+        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped
         ja      short @@clip
         call    far [bp+asm_scalers]    ; asm_scalers[rows](): the slice (ss = ds)
 @@back: pop     fs                      ; fs = textures again
@@ -210,7 +230,7 @@ asm_walls_lit:
         pop     ebx
         pop     ebp
         o32 ret
-@@clip: call    clipped                 ; the slice, clipped to the view
+@@clip: call    clip_slice              ; the slice, clipped to the view
         jmp     short @@back
 @@void: call    void_slice              ; nothing hit: the slice is void
         jmp     short @@next

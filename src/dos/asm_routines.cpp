@@ -17,6 +17,8 @@ void asm_walls_flat(const View *v, const i16 *height, const u8 *flat, u8 FRAME *
 void asm_walls_flat_lit(const View *v, const i16 *height, const u8 *flat, u8 FRAME *screen, const u8 FRAME *cmap,
                         u32 shift, u32 side_mask);
 extern u32 asm_scalers[VIEW_H + 1];   // far (segment << 16 | offset) of the scaler per height
+extern u16 asm_clipped[MAX_HEIGHT - VIEW_H];   // offset of the scaler per height VIEW_H+1.. (0: none)
+extern u16 asm_clipped_seg;                    // their segment
 }
 
 // The layouts asm/cast.asm and asm/draw.asm assume.
@@ -32,29 +34,48 @@ static_assert(__builtin_offsetof(TrigTables, xstep_y) == 2 * ANGLES * 4 &&
 static_assert(STYLES * TEXTURE_BYTES == 0x10000 && TEX == 64, "asm_draw_walls: texture offsets");
 
 namespace {
-// Compiled scalers (after Wolfenstein 3-D): one routine per slice height
-// 0..VIEW_H, generated here once into a DOS-allocated code segment (59 KB).
+// Compiled scalers (after Wolfenstein 3-D): one routine per slice height,
+// generated into two DOS-allocated code segments, both allocated at the
+// first textured frame (before the report measures Memory) and never again.
 // Called far with fs:si = the texture column and gs:di = screen + column,
 // the scaler for height H does draw_column + draw_slice for that height
-// with everything known in advance: top = (VIEW_H - H) >> 1, step = scale
-// = (TEX << 16) / H, and row r's texel (r * step) >> 16.  For each row it is
+// with everything known in advance: step = scale = (TEX << 16) / H, top =
+// (VIEW_H - H) >> 1 and, if top < 0 (a clipped slice), offset = -top * step,
+// VIEW_H rows from row 0; row r's texel is (offset + r * step) >> 16.  For
+// each row it is
 //     64 8A 44 tt        mov al,[fs:si+tt]         only when tt changes
 //     65 88 85 dd dd     mov [gs:di+(top+r)*240],al
-// and then CB (retf).  Taller (clipped) slices are drawn by asm/draw.asm's
-// `clipped`.
-Far segment;
+// and then CB (retf).
+//   `segment`: heights 0..VIEW_H (59 KB), made once; asm_scalers[rows] is
+//     each one's far address.
+//   `clipped_segment` (64 KB): CB at offset 0, then the clipped heights
+//     (> VIEW_H) the current height table holds, smallest first (each
+//     covers more distances than a taller one), made again into the same
+//     bytes whenever the height scale changes; asm_clipped[rows -
+//     VIEW_H - 1] is each one's offset, 0 for a height that did not fit
+//     (asm/draw.asm draws those with `clipped`).  At most 857 bytes a
+//     height: every clipped height fits up to height scale 11000 (10000:
+//     73 heights, 54 KB); at 20000 heights 121..253 do.
+Far segment, clipped_segment;
 u32 used;
+bool tried = false;                       // the segments were asked for
 i32 checked_scale = -1;                   // the height scale last checked
 bool usable = false;                      // false: draw with the C++ draw_walls
 u8 code[VIEW_H * 5 + TEX * 4 + 1];        // one scaler being made
+constexpr u32 CLIPPED_BYTES = 0x10000;
 
 u16 emit(i32 height)
 {
     fix16_16 step = height ? (TEX << 16) / height : 0, offset = 0;
-    i32 top = (VIEW_H - height) >> 1;
+    i32 top = (VIEW_H - height) >> 1, rows = height;
+    if (top < 0) {                        // clipped, as draw_column
+        offset = -top * step;
+        rows = VIEW_H;
+        top = 0;
+    }
     u16 n = 0;
     i32 last = -1;
-    for (i32 r = 0; r < height; ++r, offset += step) {
+    for (i32 r = 0; r < rows; ++r, offset += step) {
         i32 t = offset >> 16;
         if (t != last) {
             code[n++] = 0x64, code[n++] = 0x8A, code[n++] = 0x44, code[n++] = (u8)t;
@@ -78,7 +99,31 @@ bool build()
         asm_scalers[rows] = (u32)segment.seg << 16 | used;
         used += n;
     }
+    if (plat::far_alloc(CLIPPED_BYTES, &clipped_segment)) {   // else `clipped` draws them all
+        static const u8 retf = 0xCB;
+        asm_copy_far(clipped_segment.seg, 0, &retf, 1);
+        asm_clipped_seg = clipped_segment.seg;
+    }
     return true;
+}
+
+// The clipped scalers for h's heights, smallest first, as many as fit.
+void build_clipped(const HeightTables *h)
+{
+    for (i32 i = 0; i < MAX_HEIGHT - VIEW_H; ++i) asm_clipped[i] = 0;
+    if (!clipped_segment.seg) return;
+    u32 at = 1;                           // offset 0: the CB
+    i32 last = -1;
+    for (i32 d = MAX_DISTANCE; d >= 0; --d) {   // height[] falls with d: heights rise
+        i32 rows = h->height[d];
+        if (rows <= VIEW_H || rows == last) continue;
+        last = rows;
+        u16 n = emit(rows);
+        if (at + n > CLIPPED_BYTES) continue;   // a taller one may still fit
+        asm_copy_far(clipped_segment.seg, (u16)at, code, n);
+        asm_clipped[rows - VIEW_H - 1] = (u16)at;
+        at += n;
+    }
 }
 
 // The scalers and `clipped` assume scale[d] = (TEX << 16) / height[d].
@@ -91,11 +136,17 @@ bool steps_as_assumed(const HeightTables *h)
     return true;
 }
 
-// The scalers can serve these heights (built at the first textured frame).
+// The scalers can serve these heights (built at the first textured frame;
+// the clipped ones again for each new height scale).
 bool scalers_usable(const HeightTables *h)
 {
     if (h->height_scale != checked_scale) {
-        usable = steps_as_assumed(h) && (segment.seg || build());
+        if (!tried) {
+            tried = true;
+            build();
+        }
+        usable = segment.seg && steps_as_assumed(h);
+        if (usable) build_clipped(h);
         checked_scale = h->height_scale;
     }
     return usable;
