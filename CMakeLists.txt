@@ -43,11 +43,22 @@ add_subdirectory(tools/accuracy)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
-dos_executable(NAME RAYCASTR.EXE
+set(RAYCASTR_DOS
     SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp src/dos/asm_routines.cpp
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
     ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/draw.asm asm/present.asm)
+dos_executable(NAME RAYCASTR.EXE ${RAYCASTR_DOS})
+# Benchmark-only builds with another view size (docs/performance.md): the
+# same program, one table step per column, the view centred on the screen.
+foreach(view 160x80 320x160)
+  string(REPLACE "x" ";" wh ${view})
+  list(GET wh 0 w)
+  list(GET wh 1 h)
+  string(REPLACE "x" "" name ${view})
+  string(SUBSTRING "RC${name}" 0 8 name)
+  dos_executable(NAME ${name}.EXE ${RAYCASTR_DOS} DEFINES RC_VIEW_W=${w} RC_VIEW_H=${h})
+endforeach()
 # BLITTEST.EXE, as the seed shipped: block-move rates into system and video
 # memory (docs/performance.md).
 dos_executable(NAME BLITTEST.EXE

@@ -35,8 +35,12 @@ global asm_gen_view
 
 ANGLES    equ 1440                      ; engine units, 1/4 degree
 ANGLE_90  equ 360
-HALF_FOV  equ 120                       ; 30 degrees
+%ifdef RC_VIEW_W                        ; config.h: a benchmark build's view
+VIEW_W    equ RC_VIEW_W
+%else
 VIEW_W    equ 240                       ; columns
+%endif
+HALF_FOV  equ VIEW_W/2                  ; 30 degrees at 240 columns
 CELL      equ 64
 TEX       equ 64
 MAP_CELLS equ 64

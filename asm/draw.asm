@@ -8,11 +8,19 @@ global asm_draw_walls, asm_fill_floor_ceiling, asm_copy_far, asm_scalers
 global asm_clipped, asm_clipped_seg
 global asm_walls_lit, asm_walls_flat, asm_walls_flat_lit
 
+%ifdef RC_VIEW_W                        ; config.h: a benchmark build's view
+VIEW_W  equ RC_VIEW_W
+VIEW_H  equ RC_VIEW_H
+%else
 VIEW_W  equ 240                         ; ScreenBuffer stride
 VIEW_H  equ 120                         ; the most rows a slice can have
+%endif
 COL_SIZE equ 8                          ; sizeof(Column) {u8 style, u8 texcol, u16 distance, i16 angle, u8 side, u8 pad}
 COL_SIDE equ 6                          ; offsetof(Column, side)
-LIGHT_BUFFER equ 44658                  ; present.h: the lit drawer's column buffer in FRAME
+; present.h: the lit drawer's column buffer in FRAME, after the screen, the
+; faces and the colormap; a view too big to leave room for them (320x160)
+; refuses lit scenes at load, so the offset is only kept in 16 bits there.
+LIGHT_BUFFER equ (VIEW_W*VIEW_H+5*50*45+18*256) & 0FFFFh
 TEX_BYTES equ 4096                      ; one 64 x 64 texture
 TEX     equ 64                          ; texels a column
 MAX_HEIGHT equ 1024                     ; config.h: the tallest slice

@@ -21,9 +21,11 @@ file(MAKE_DIRECTORY ${DOS_OBJ_DIR})
 set(DOS_FLOAT_CXXFLAGS ${DOS_CXXFLAGS})
 list(REMOVE_ITEM DOS_FLOAT_CXXFLAGS -mno-80387)
 
-# dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>] [FLOAT <cpp...>])
+# dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>] [FLOAT <cpp...>]
+#                [DEFINES NAME=VALUE...])   DEFINES reach both clang++ and nasm
 function(dos_executable)
-  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN;FLOAT" ${ARGN})
+  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN;FLOAT;DEFINES" ${ARGN})
+  list(TRANSFORM D_DEFINES PREPEND -D OUTPUT_VARIABLE defs)
   file(MAKE_DIRECTORY ${DOS_OBJ_DIR}/${D_NAME}.obj)          # objects per EXE
   set(objs)
   foreach(src IN LISTS D_SOURCES D_NOBUILTIN D_FLOAT)
@@ -39,7 +41,7 @@ function(dos_executable)
       set(flags ${DOS_FLOAT_CXXFLAGS})
     endif()
     add_custom_command(OUTPUT ${obj}
-      COMMAND ${DOS_CXX} ${flags} ${extra} -MD -MF ${obj}.d
+      COMMAND ${DOS_CXX} ${flags} ${extra} ${defs} -MD -MF ${obj}.d
               -c ${CMAKE_SOURCE_DIR}/${src} -o ${obj}
       DEPENDS ${CMAKE_SOURCE_DIR}/${src}
       DEPFILE ${obj}.d
@@ -50,7 +52,7 @@ function(dos_executable)
     get_filename_component(base ${src} NAME_WE)
     set(obj ${DOS_OBJ_DIR}/${D_NAME}.obj/asm_${base}.o)
     add_custom_command(OUTPUT ${obj}
-      COMMAND ${NASM} -t -f elf32 -w+all -Werror -I${CMAKE_SOURCE_DIR}/asm/
+      COMMAND ${NASM} -t -f elf32 -w+all -Werror ${defs} -I${CMAKE_SOURCE_DIR}/asm/
               -MD ${obj}.d ${CMAKE_SOURCE_DIR}/${src} -o ${obj}
       DEPENDS ${CMAKE_SOURCE_DIR}/${src}
       DEPFILE ${obj}.d

@@ -35,10 +35,11 @@ void present_face(const u8 FRAME *face, u8 AUX *video)
     active_routines->blit(face, FACE_W, video + FACE_Y * SCREEN_W + FACE_X, FACE_W, FACE_H);
 }
 
+// Clipped to the screen: a benchmark build's view may touch its edges.
 static void rect(u8 AUX *video, i32 x, i32 y, i32 w, i32 h, u8 color)
 {
-    for (i32 r = y; r < y + h; ++r)
-        for (i32 c = x; c < x + w; ++c) video[r * SCREEN_W + c] = color;
+    for (i32 r = y < 0 ? 0 : y; r < y + h && r < SCREEN_H; ++r)
+        for (i32 c = x < 0 ? 0 : x; c < x + w && c < SCREEN_W; ++c) video[r * SCREEN_W + c] = color;
 }
 
 // A sunken frame `b` pixels wide around the w x h area at (x, y).

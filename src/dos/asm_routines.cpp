@@ -26,7 +26,7 @@ static_assert(sizeof(Column) == 8 && __builtin_offsetof(Column, distance) == 2 &
                   __builtin_offsetof(Column, side) == 6,
               "Column layout");
 static_assert(__builtin_offsetof(View, farthest) == VIEW_W * 8, "View layout");
-static_assert(LIGHT_BUFFER == 44658 && LIGHT_BUFFER + TEX <= 0x10000, "asm/draw.asm: LIGHT_BUFFER");
+static_assert(!GAME_VIEW || (LIGHT_BUFFER == 44658 && LIGHT_BUFFER + TEX <= 0x10000), "asm/draw.asm: LIGHT_BUFFER");
 static_assert(__builtin_offsetof(WallMaps, ywall) == WALLMAP_SIZE, "WallMaps layout");
 static_assert(__builtin_offsetof(TrigTables, xstep_y) == 2 * ANGLES * 4 &&
                   __builtin_offsetof(TrigTables, view_cos) == 6 * ANGLES * 4,
@@ -46,8 +46,10 @@ namespace {
 //     64 8A 44 tt        mov al,[fs:si+tt]         only when tt changes
 //     65 88 85 dd dd     mov [gs:di+(top+r)*240],al
 // and then CB (retf).
-//   `segment`: heights 0..VIEW_H (59 KB), made once; asm_scalers[rows] is
-//     each one's far address.
+//   `segment`: heights 0..VIEW_H, made once, in as few segments as hold
+//     them (one of 59 KB at 240x120; two for the 320x160 benchmark build),
+//     each allocated to its exact size; asm_scalers[rows] is each one's far
+//     address.
 //   `clipped_segment` (64 KB): CB at offset 0, then the clipped heights
 //     (> VIEW_H) the current height table holds, smallest first (each
 //     covers more distances than a taller one), made again into the same
@@ -56,8 +58,7 @@ namespace {
 //     (asm/draw.asm draws those with `clipped`).  At most 857 bytes a
 //     height: every clipped height fits up to height scale 11000 (10000:
 //     73 heights, 54 KB); at 20000 heights 121..253 do.
-Far segment, clipped_segment;
-u32 used;
+Far segment[2], clipped_segment;
 bool tried = false;                       // the segments were asked for
 i32 checked_scale = -1;                   // the height scale last checked
 bool usable = false;                      // false: draw with the C++ draw_walls
@@ -90,13 +91,22 @@ u16 emit(i32 height)
 
 bool build()
 {
-    u32 total = 0;
-    for (i32 rows = 0; rows <= VIEW_H; ++rows) total += emit(rows);
-    if (!plat::far_alloc(total, &segment)) return false;
+    u32 size[2] = {0, 0};
+    int s = 0;
+    for (i32 rows = 0; rows <= VIEW_H; ++rows) {            // split as they come
+        u32 n = emit(rows);
+        if (size[s] + n > 0x10000 && ++s == 2) return false;
+        size[s] += n;
+    }
+    for (int k = 0; k <= s; ++k)
+        if (!plat::far_alloc(size[k], &segment[k])) return false;
+    u32 used = 0;
+    s = 0;
     for (i32 rows = 0; rows <= VIEW_H; ++rows) {
         u16 n = emit(rows);
-        asm_copy_far(segment.seg, (u16)used, code, n);
-        asm_scalers[rows] = (u32)segment.seg << 16 | used;
+        if (used + n > size[s]) ++s, used = 0;              // the same split again
+        asm_copy_far(segment[s].seg, (u16)used, code, n);
+        asm_scalers[rows] = (u32)segment[s].seg << 16 | used;
         used += n;
     }
     if (plat::far_alloc(CLIPPED_BYTES, &clipped_segment)) {   // else `clipped` draws them all
@@ -145,7 +155,7 @@ bool scalers_usable(const HeightTables *h)
             tried = true;
             build();
         }
-        usable = segment.seg && steps_as_assumed(h);
+        usable = segment[0].seg && steps_as_assumed(h);
         if (usable) build_clipped(h);
         checked_scale = h->height_scale;
     }

@@ -4,6 +4,7 @@
 // executed, so the program's own f/s report is a reproducible benchmark):
 //   /BENCH and /BENCH /C at 3000, 6000 and 12000 cycles, each run twice;
 //   a corridor-facing and a wall-facing frame loop (view distance);
+//   /BENCH on the benchmark-only view sizes RC16080.EXE and RC320160.EXE;
 //   BLITTEST.EXE at 3000 cycles.
 // Writes the tables to --out (default docs/performance.md).
 "use strict";
@@ -80,9 +81,20 @@ async function main() {
   const jobs = plan.flatMap((p) => [() => raycastr(o, p.args, p.cycles), () => raycastr(o, p.args, p.cycles)]);
   const views = [["corridor (start, 60 cells ahead)", "/POV:224,288,0"], ["wall (96 units ahead)", "/POV:224,288,180"]];
   for (const [, pov] of views) for (const extra of ["", " /C"]) jobs.push(() => raycastr(o, `${pov} /FRAMES:200${extra}`, 3000));
+  const sizes = [["160x80", "RC16080.EXE"], ["320x160", "RC320160.EXE"]];
+  for (const [, exe] of sizes)
+    for (const extra of ["", " /C"])
+      jobs.push(() => raycastr({ ...o, exe: path.join(path.dirname(o.exe), exe) }, `/BENCH${extra}`, 3000));
   const results = await pool(jobs);
   const rows = plan.map((p, i) => ({ ...p, runs: [results[2 * i], results[2 * i + 1]] }));
-  const dist = results.slice(plan.length * 2);
+  const dist = results.slice(plan.length * 2, plan.length * 2 + 4);
+  const size = results.slice(plan.length * 2 + 4);
+  const main3000 = (p) => rows.find((r) => r.cycles === 3000 && r.path === p).runs[0];
+  const sizeRows = [["240x120", main3000("asm"), main3000("C++ (/C)")],
+    ...sizes.map(([v], i) => [v, size[2 * i], size[2 * i + 1]])];
+  const sizeTable = ["| view | pixels | asm f/s | cast | walls | C++ f/s |", "|---|---|---|---|---|---|",
+    ...sizeRows.map(([v, a, c]) => { const [w, h] = v.split("x").map(Number);
+      return `| ${v} | ${w * h} | ${a.fps.toFixed(2)} | ${a.stages.Cast.toFixed(2)} ms | ${a.stages.Walls.toFixed(2)} ms | ${c.fps.toFixed(2)} |`; })].join("\n");
   const blit = await blittest(o);
   const distTable = ["| view | asm f/s | C++ f/s |", "|---|---|---|",
     ...views.map(([name], i) => `| ${name} | ${dist[2 * i].fps.toFixed(2)} | ${dist[2 * i + 1].fps.toFixed(2)} |`)].join("\n");
@@ -105,6 +117,13 @@ ${ratioTable(rows)}
 ### View distance (fixed POV, 200 frames, cycles 3000)
 
 ${distTable}
+
+### View size (/BENCH, cycles 3000)
+
+One table step (1/4 degree) per column, so the narrow view sees 40 degrees
+and the wide one 80; the 240x120 row is the game's, from the table above.
+
+${sizeTable}
 
 ### BLITTEST.EXE (cycles 3000)
 

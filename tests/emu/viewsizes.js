@@ -1,0 +1,22 @@
+// viewsizes.js -- the benchmark-only builds RC16080.EXE (160x80) and
+// RC320160.EXE (320x160) next to RAYCASTR.EXE: each renders a frame with its
+// assembly routines equal, byte for byte, to the same frame through the C++
+// ones (/C), so docs/performance.md's view-size rows compare like with like.
+"use strict";
+const path = require("path");
+const { harness, paths, test } = require("./common");
+
+async function shot(exe, extra) {
+  const r = await harness.run({ exe, data: paths().data, args: `/POV:1088,768,45 /SHOT:S.PCX ${extra}`,
+    cycles: "fixed 50000", timeoutMs: 30000, readFiles: ["S.PCX"] });
+  return { level: r.errorlevel, pcx: r.files["S.PCX"] };
+}
+
+test("viewsizes", async (check) => {
+  for (const name of ["RC16080.EXE", "RC320160.EXE"]) {
+    const exe = path.join(path.dirname(path.resolve(paths().exe)), name);
+    const asm = await shot(exe, ""), cpp = await shot(exe, "/C");
+    check(asm.level === 0 && cpp.level === 0, `${name}: errorlevels ${asm.level}, ${cpp.level}`);
+    check(asm.pcx && cpp.pcx && asm.pcx.equals(cpp.pcx), `${name}: the asm frame equals the C++ one`);
+  }
+});
