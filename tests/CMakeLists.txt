@@ -37,6 +37,13 @@ target_compile_options(variant_tests_ubsan PRIVATE -fsanitize=undefined -fno-san
 target_link_options(variant_tests_ubsan PRIVATE -fsanitize=undefined)
 target_link_libraries(variant_tests_ubsan GTest::gtest_main)
 add_test(NAME variant_tests_ubsan COMMAND variant_tests_ubsan)
+# raycastr-host with ASan (and its LeakSanitizer) and UBSan, no recovery:
+# host_cli.sh again with it (frames with the face, /RESERVE to the end and
+# through an error exit, every refusal); any report fails the case.
+add_executable(raycastr-host-san ${CMAKE_SOURCE_DIR}/src/host/main.cpp ${UBSAN_SOURCES})
+target_include_directories(raycastr-host-san PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_compile_options(raycastr-host-san PRIVATE -fsanitize=address,undefined -fno-sanitize-recover=all)
+target_link_options(raycastr-host-san PRIVATE -fsanitize=address,undefined)
 
 # /SELFTEST's comparison code catches deliberately wrong routines.
 add_executable(selftest_tests unit/test_selftest.cpp)
@@ -108,6 +115,10 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_hardcases COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/hardcases.js
       ${EMU_EXE} ${EMU_DATA} $<TARGET_FILE:raycastr-host>)
   set_tests_properties(emu_hardcases PROPERTIES TIMEOUT 120 LABELS emu)
+  # /RESERVE swept over the memory edges of RAYCASTR.EXE and RC320160.EXE.
+  add_test(NAME emu_reserve COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/reserve.js
+      ${EMU_EXE} ${CMAKE_BINARY_DIR}/RC320160.EXE ${EMU_DATA})
+  set_tests_properties(emu_reserve PROPERTIES TIMEOUT 400 LABELS emu)
   add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
   set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)
@@ -182,3 +193,6 @@ add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/tools/checks/format.sh)
 # raycastr-host's write failures (/dev/full, a file-size limit), directories,
 # device names and bad values: errorlevels, messages, the old file kept.
 add_test(NAME host_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/host_cli.sh $<TARGET_FILE:raycastr-host> ${CMAKE_SOURCE_DIR}/data)
+add_test(NAME host_cli_sanitized COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/host_cli.sh $<TARGET_FILE:raycastr-host-san> ${CMAKE_SOURCE_DIR}/data)
+set_tests_properties(host_cli_sanitized PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1")

@@ -130,7 +130,10 @@ bool build(Set *k)
         size[s] += n;
     }
     for (int j = 0; j <= s; ++j)
-        if (!plat::far_alloc(size[j], &k->segment[j])) return false;
+        if (!plat::far_alloc(size[j], &k->segment[j])) { // all or none: the C++ drawer then
+            plat::far_free(&k->segment[0]);
+            return false;
+        }
     Far caller{fs_now(), 0};
     u32 used = 0;
     s = 0;

@@ -3,6 +3,7 @@
 // no keyboard or timer: the host build renders frames, it does not play.
 #include "platform.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace plat {
 namespace {
@@ -104,17 +106,35 @@ int file_kind(const char *name)
 }
 bool devices_writable() { return true; }
 
+// The blocks far_alloc gave out and far_free has not taken back.  DOS frees
+// whatever a program still holds when it exits (/RESERVE's blocks are held
+// to the end, game.cpp), and so do end() and die() here.
+namespace {
+std::vector<void *> held;
+
+void free_held()
+{
+    for (void *p : held) free(p);
+    held.clear();
+}
+} // namespace
+
 bool far_alloc(u32 bytes, Far *out)
 {
     if (bytes > 0x10000) return false;
     void *p = calloc(1, bytes);
     if (!p) return false;
+    held.push_back(p);
     *out = Far{1, (uptr)p};
     return true;
 }
 void far_free(Far *f)
 {
-    if (f->seg) free((void *)f->base);
+    auto it = std::find(held.begin(), held.end(), (void *)f->base);
+    if (f->seg && it != held.end()) {
+        held.erase(it);
+        free((void *)f->base);
+    }
     *f = Far{0, 0};
 }
 u32 free_kb() { return 0; }
@@ -142,11 +162,13 @@ void begin() {}
 
 void end()
 {
+    free_held();
     if (fflush(stdout) != 0 || ferror(stdout)) std::_Exit(4); // EXIT_WRITE: the report was lost
 }
 
 void die(const char *msg, int code)
 {
+    free_held();
     fprintf(stdout, "%s\n", msg);
     fflush(stdout);
     std::exit(code);

@@ -2,12 +2,17 @@
 #include "render/present.h"
 #include "render/palette.h"
 
+// A dword at any address: the face (x = 266) is not 4-aligned.  The 386
+// moves it as it would an aligned one; the type says so to the compiler
+// (and UBSan), and the code is the same.
+typedef u32 u32_any __attribute__((aligned(1)));
+
 // Whole dwords, four a turn, then the 0..3 bytes left over (the face is 50
 // wide).
 static void copy_row(const u8 FRAME *src, u8 AUX *dst, i32 width)
 {
-    const u32 FRAME *s = (const u32 FRAME *)src;
-    u32 AUX *d = (u32 AUX *)dst;
+    const u32_any FRAME *s = (const u32_any FRAME *)src;
+    u32_any AUX *d = (u32_any AUX *)dst;
     i32 n = width >> 2;
     for (; n >= 4; n -= 4, s += 4, d += 4) {
         d[0] = s[0];

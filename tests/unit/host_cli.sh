@@ -25,6 +25,11 @@ expect 1 'is a device, not a file$' FIG1.SCN /PLAY:CON
 expect 1 'bad value in' FIG1.SCN /POV:96,96,5368710
 expect 1 'bad value in' FIG1.SCN /FRAMES:5.5
 expect 1 'exclude each other$' FIG1.SCN /SHOT:a.pcx /PLAY:x
+# Frames with the face (copy_row's dwords at x = 266), /RESERVE's blocks held
+# to the end and through an error exit (host_cli_sanitized: UBSan, LSan).
+expect 0 'Frames: 20' DEMO.SCN /FRAMES:20
+expect 0 'Frames: 3' DEMO.SCN /RESERVE:300 /FRAMES:3
+expect 2 'NOSUCH.SCN: file not found$' NOSUCH.SCN /RESERVE:300 /FRAMES:1
 # A write that fails (file-size limit: 4 KB) leaves the old file as it was.
 printf 'old contents\n' > EXIST.PCX
 out=$(trap '' XFSZ; ulimit -f 4; "$HOST" FIG1.SCN /SHOT:EXIST.PCX 2>&1); rc=$?
