@@ -11,7 +11,9 @@
         EXTRN   cxx_start:PROC                  ; int cxx_start(void): ctors + main
         EXTRN   __bss_start:BYTE, __bss_end:BYTE ; raycastr.ld: the .bss bounds
         EXTRN   __stack_top:BYTE, __prog_paras:ABS ; the stack's top, PSP..stack paragraphs
-        PUBLIC  _start, asm_exit, asm_crit_isr, dgroup_seg, psp_seg
+        EXTRN   cpu_fault:PROC                  ; platform.cpp: [[noreturn]] (vector, cs, ip)
+        PUBLIC  _start, asm_exit, asm_crit_isr, asm_divide_isr, asm_opcode_isr
+        PUBLIC  dgroup_seg, psp_seg
 
         CODESEG STARTUP
 PROC    _start NEAR
@@ -90,6 +92,42 @@ PROC    asm_crit_isr NEAR
         mov     al,3                    ; return FAIL to DOS
         iret
 ENDP    asm_crit_isr
+
+; int 0 (divide error) and int 6 (invalid opcode), hooked by plat::begin.
+; The CPU pushed FLAGS, CS and the IP of the faulting instruction itself, so
+; an iret would run it again, for ever.  These never return: the frame is
+; dropped, a fresh DGROUP stack taken and cpu_fault called, which gives
+; every vector, text mode and the keyboard back, says where and exits.
+PROC    asm_divide_isr NEAR
+        mov     al,0                    ; vector = 0
+        jmp     short fault             ; fault(vector)
+ENDP    asm_divide_isr
+
+PROC    asm_opcode_isr NEAR
+        mov     al,6                    ; vector = 6
+        jmp     short fault             ; fault(vector)
+ENDP    asm_opcode_isr
+
+; fault(al = vector): [sp] = the faulting IP, [sp+2] = its CS
+PROC    fault NEAR
+        pop     bx                      ; bx = ip
+        pop     cx                      ; cx = cs
+        movzx   eax,al                  ; eax = vector
+        movzx   ebx,bx                  ; ebx = ip
+        movzx   ecx,cx                  ; ecx = cs
+        mov     dx,[word cs:dgroup_seg] ; dx = DGROUP
+        mov     ss,dx                   ; ss:esp = top of the DGROUP stack
+        mov     esp,__stack_top         ;   (IF = 0 since the int)
+        mov     ds,dx                   ; ds = es = ss (compiler assumption)
+        mov     es,dx
+        cld                             ; DF = 0 for C++
+        xor     ebp,ebp                 ; ebp = 0
+        sti                             ; the timer and keyboard run again
+        push    ebx                     ; cpu_fault(vector, cs, ip)
+        push    ecx
+        push    eax
+        call    dword cpu_fault         ; never returns
+ENDP    fault
 
 ; [[noreturn]] void asm_exit(int code)  -- after plat::die closed services
 PROC    asm_exit code:dword

@@ -119,6 +119,10 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_reserve COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/reserve.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/RC320160.EXE ${EMU_DATA})
   set_tests_properties(emu_reserve PROPERTIES TIMEOUT 400 LABELS emu)
+  # A divide error and an invalid opcode planted in copies of RAYCASTR.EXE.
+  add_test(NAME emu_fault COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/fault.js
+      ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
+  set_tests_properties(emu_fault PROPERTIES TIMEOUT 120 LABELS emu)
   add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
   set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)

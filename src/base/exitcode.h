@@ -10,6 +10,7 @@ enum ExitCode : int {
     EXIT_NO_VGA = 3,
     EXIT_WRITE = 4,    // /SHOT, /VIEW, /RECORD, /LOG, /DUMP or F12 failed
     EXIT_BREAK = 5,    // Ctrl-Break or Ctrl-C
+    EXIT_FAULT = 6,    // a CPU exception: divide error (int 0), invalid opcode (int 6)
     EXIT_MEMORY = 8,   // not enough DOS memory
     EXIT_NO_386 = 255, // (asm/start.asm)
 };

@@ -1,6 +1,7 @@
 // platform.cpp (DOS) -- the seam of src/platform.h on DOS, the BIOS and the
 // NASM interrupt handlers in asm/keyboard.asm and asm/timer.asm.
 #include "platform.h"
+#include "base/exitcode.h"
 #include "dos/asm.h"
 
 namespace plat {
@@ -131,17 +132,20 @@ u8 break_check(u8 on)
     return old;
 }
 
-// ---- int 1Bh, 23h and 24h from the first instruction to the last --------------
+// ---- int 0, 6, 1Bh, 23h and 24h from the first instruction to the last -------
 // asm/keyboard.asm's int 9 handler is hooked only after loading, but DOS and
 // the BIOS see a Ctrl-C or Ctrl-Break typed before that (DOSBox-X's int 1Bh
 // sets DOS's break flag, which then aborts RAYCASTR at its next int 21h
 // with errorlevel 0), and a write-protected or failing disk would ask Abort,
 // Retry, Fail.  So begin() points int 1Bh and 23h at asm_break_isr (it sets
 // kb_break) and int 24h at asm_crit_isr (it fails the DOS call) until end().
+// A divide error or an invalid opcode returns to the faulting instruction
+// through the usual int 0 / int 6 handler, which hangs in mode 13h with int 8
+// and 9 taken: asm_divide_isr and asm_opcode_isr leave through cpu_fault.
 struct Vec {
     u16 off, seg;
 };
-Vec saved_1b, saved_23, saved_24;
+Vec saved_00, saved_06, saved_1b, saved_23, saved_24;
 
 Vec get_vector(u8 n)
 {
@@ -178,6 +182,8 @@ void give_back()
     // RAYCASTR with errorlevel 0): int 21h/0Bh looks for one whatever BREAK is.
     u16 ax = 0x0B00;
     __asm__ volatile("int $0x21" : "+a"(ax) : : "memory", "cc");
+    set_vector(0x00, saved_00);
+    set_vector(0x06, saved_06);
     set_vector(0x1B, saved_1b);
     set_vector(0x23, saved_23);
     set_vector(0x24, saved_24);
@@ -436,17 +442,22 @@ bool has_fpu()
 }
 
 // ---- starting and leaving -------------------------------------------------------
-// Int 1Bh, 23h and 24h taken (asm_break_isr, asm_crit_isr); DOS's BREAK check off, so
+// Int 0 and 6 (asm_divide_isr, asm_opcode_isr), 1Bh, 23h and 24h taken
+// (asm_break_isr, asm_crit_isr); DOS's BREAK check off, so
 // a Ctrl-C is not looked for in the middle of a file read (break_requested
 // sees it afterwards); the BIOS Ctrl-Break flag cleared, so that only a new
 // one counts.
 void begin()
 {
     if (begun) return;
+    saved_00 = get_vector(0x00);
+    saved_06 = get_vector(0x06);
     saved_1b = get_vector(0x1B);
     saved_23 = get_vector(0x23);
     saved_24 = get_vector(0x24);
     u16 cs = code_seg();
+    set_vector(0x00, Vec{(u16)(uptr)&asm_divide_isr, cs});
+    set_vector(0x06, Vec{(u16)(uptr)&asm_opcode_isr, cs});
     set_vector(0x1B, Vec{(u16)(uptr)&asm_break_isr, cs});
     set_vector(0x23, Vec{(u16)(uptr)&asm_break_isr, cs});
     set_vector(0x24, Vec{(u16)(uptr)&asm_crit_isr, cs});
@@ -481,3 +492,24 @@ void die(const char *msg, int code)
 }
 
 } // namespace plat
+
+// asm_divide_isr / asm_opcode_isr (asm/start.asm), on a fresh stack: the way
+// out of a CPU exception, "RAYCASTR: CPU fault: divide error at 1234:5678"
+// (the faulting instruction's address), through die like any error.  Files
+// being written stay as they were; a temporary of theirs may be left.
+extern "C" [[noreturn]] void cpu_fault(u32 vector, u32 cs, u32 ip)
+{
+    char msg[64];
+    const char *what =
+        vector == 0 ? "RAYCASTR: CPU fault: divide error at " : "RAYCASTR: CPU fault: invalid opcode at ";
+    usize n = 0;
+    while (what[n]) msg[n] = what[n], ++n;
+    auto hex4 = [&](u32 v) {
+        for (int shift = 12; shift >= 0; shift -= 4) msg[n++] = "0123456789ABCDEF"[(v >> shift) & 15];
+    };
+    hex4(cs);
+    msg[n++] = ':';
+    hex4(ip);
+    msg[n] = 0;
+    plat::die(msg, EXIT_FAULT);
+}

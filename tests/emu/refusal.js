@@ -51,4 +51,4 @@ async function keyAfter(label, args, level, before = []) {
   return r;
 }
 
-module.exports = { dataFile, expectRefusal, keyAfter };
+module.exports = { dataFile, expectRefusal, keyAfter, KEY_COM };

@@ -1,5 +1,6 @@
 ; vectors.asm -- VEC.COM for tests/emu/vectors.js: prints the int 08h, 09h,
-; 1Bh and 23h vectors as "VEC seg:off seg:off seg:off seg:off", so the
+; 1Bh and 23h vectors as "VEC seg:off seg:off seg:off seg:off" and the int
+; 00h, 06h and 24h vectors as "FVEC seg:off seg:off seg:off", so the
 ; test can compare them before and after RAYCASTR; then the machine state a
 ; program must give back as "STATE ffff kkkk bbbb 00mm llll": the BIOS shift
 ; flags 40:17-18h, 40:96h, the bytes waiting in the BIOS key buffer
@@ -8,27 +9,11 @@
 ; segments and no prelude.
         ORG     100h                    ; a .COM program starts at PSP:100h
         mov     dx,head
-        mov     ah,9
-        int     21h                     ; print "VEC"
         mov     si,list
-@@next: lodsb                           ; al = vector number
-        test    al,al
-        jz      short @@done
-        push    si
-        mov     ah,35h                  ; es:bx = vector al
-        int     21h
-        mov     ax,es
-        call    word4                   ; " ssss"
-        mov     dl,':'
-        mov     ah,2
-        int     21h
-        mov     ax,bx
-        call    hex4                    ; "oooo"
-        pop     si
-        jmp     short @@next
-@@done: mov     dx,crlf
-        mov     ah,9
-        int     21h
+        call    vecs                    ; "VEC" and int 8, 9, 1Bh, 23h
+        mov     dx,fhead
+        mov     si,flist
+        call    vecs                    ; "FVEC" and int 0, 6, 24h
         mov     dx,state
         mov     ah,9
         int     21h                     ; print "STATE"
@@ -64,6 +49,30 @@
         mov     ax,4C00h
         int     21h
 
+; vecs: print the $-string at dx, then " seg:off" for each vector in the
+; list at si (ended by 0FFh), then CR LF
+vecs:   mov     ah,9
+        int     21h                     ; print the head
+@@next: lodsb                           ; al = vector number
+        cmp     al,0FFh
+        je      short @@done
+        push    si
+        mov     ah,35h                  ; es:bx = vector al
+        int     21h
+        mov     ax,es
+        call    word4                   ; " ssss"
+        mov     dl,':'
+        mov     ah,2
+        int     21h
+        mov     ax,bx
+        call    hex4                    ; "oooo"
+        pop     si
+        jmp     short @@next
+@@done: mov     dx,crlf
+        mov     ah,9
+        int     21h
+        ret
+
 ; word4: print " " then ax as four hex digits; hex4: without the space
 word4:  push    ax
         mov     dl,' '
@@ -89,4 +98,6 @@ hex4:   mov     cx,4                    ; for (4 digits, high first)
 head:   db      'VEC$'
 state:  db      'STATE$'
 crlf:   db      13,10,'$'
-list:   db      08h,09h,1Bh,23h,0
+fhead:  db      'FVEC$'
+list:   db      08h,09h,1Bh,23h,0FFh
+flist:  db      00h,06h,24h,0FFh
