@@ -13,7 +13,7 @@
         EXTRN   __stack_top:BYTE, __prog_paras:ABS ; the stack's top, PSP..stack paragraphs
         EXTRN   cpu_fault:PROC                  ; platform.cpp: [[noreturn]] (vector, cs, ip)
         PUBLIC  _start, asm_exit, asm_crit_isr, asm_divide_isr, asm_opcode_isr
-        PUBLIC  dgroup_seg, psp_seg
+        PUBLIC  dgroup_seg, psp_seg, asm_crit_code
 
         CODESEG STARTUP
 PROC    _start NEAR
@@ -86,9 +86,16 @@ ENDP    _start
 
 ; int 24h (plat::begin hooks it): DOS asks Abort, Retry, Ignore or Fail for
 ; a disk that is write protected, missing or failing.  Fail (al = 3): the
-; int 21h call returns an error, so the program reports it and leaves
-; through its one exit path with text mode and every vector back.
+; int 21h call returns error 83, so the program reports it and leaves
+; through its one exit path with text mode and every vector back; the
+; reason DOS gave (DI's low byte: 0 write-protected, 2 not ready ...) is
+; kept in asm_crit_code for the message.
 PROC    asm_crit_isr NEAR
+        push    ds                      ; keep ds
+        mov     ds,[word cs:dgroup_seg] ; ds = DGROUP
+        mov     ax,di                   ; asm_crit_code = di & 0xFF
+        mov     [asm_crit_code],al
+        pop     ds                      ; ds back
         mov     al,3                    ; return FAIL to DOS
         iret
 ENDP    asm_crit_isr
@@ -140,6 +147,7 @@ dgroup_seg dw   0                       ; DGROUP paragraph, for ISRs
 
         DATASEG
 psp_seg dw      0                       ; the program's PSP
+asm_crit_code db 0FFh                   ; the last int 24h's error code (FFh: none)
 msg386  db      'RAYCASTR needs a 386 or better.', 13, 10, '$'
 
         END

@@ -10,6 +10,7 @@ extern "C" {
 extern u16 psp_seg;                   // the program's PSP
 [[noreturn]] void asm_exit(int code); // int 21h/4Ch
 void asm_crit_isr();                  // int 24h handler: fail the call
+extern volatile u8 asm_crit_code;     // the error code int 24h was given (FFh: none)
 void asm_divide_isr();                // int 0 handler: cpu_fault(0, cs, ip)
 void asm_opcode_isr();                // int 6 handler: cpu_fault(6, cs, ip)
 // asm/keyboard.asm, asm/timer.asm: the interrupt handlers

@@ -21,6 +21,17 @@ bool dos(Regs &r)
 
 u16 near_off(const void *p) { return (u16)(uptr)p; }
 
+// A failed call's error.  83 ("fail on int 24h") means asm_crit_isr answered
+// a critical error with Fail; the error DOS gave it says why (its code + 19
+// is the extended error: 0 write-protected, 2 not ready, 0Ah write fault).
+i32 failed(u16 ax)
+{
+    if (ax != 83) return -(i32)ax;
+    u8 code = asm_crit_code;
+    asm_crit_code = 0xFF;
+    return code == 0 || code == 2 || code == 0x0A ? -(i32)(19 + code) : ERR_CRITICAL;
+}
+
 bool video_is_open, input_is_open, timer_is_open;
 u8 saved_mode;
 
@@ -220,7 +231,7 @@ bool is_device(u16 h)
 i32 file_open(const char *name)
 {
     Regs r{0x3D00, 0, 0, near_off(name)};
-    if (!dos(r)) return -(i32)r.ax;
+    if (!dos(r)) return failed(r.ax);
     if (is_device(r.ax)) {
         file_close(r.ax);
         return ERR_DEVICE;
@@ -231,37 +242,37 @@ i32 file_open(const char *name)
 i32 file_create(const char *name)
 {
     Regs r{0x3C00, 0, 0, near_off(name)};
-    return dos(r) ? r.ax : -(i32)r.ax;
+    return dos(r) ? r.ax : failed(r.ax);
 }
 
 i32 file_create_new(const char *name)
 {
     Regs r{0x5B00, 0, 0, near_off(name)};
-    return dos(r) ? r.ax : -(i32)r.ax;
+    return dos(r) ? r.ax : failed(r.ax);
 }
 
 i32 file_read(i32 h, void *buf, u16 n)
 {
     Regs r{0x3F00, (u16)h, n, near_off(buf)};
-    return dos(r) ? r.ax : -(i32)r.ax;
+    return dos(r) ? r.ax : failed(r.ax);
 }
 
 i32 file_write(i32 h, const void *buf, u16 n)
 {
     Regs r{0x4000, (u16)h, n, near_off(buf)};
-    return dos(r) ? r.ax : -(i32)r.ax;
+    return dos(r) ? r.ax : failed(r.ax);
 }
 
 i32 file_close(i32 h)
 {
     Regs r{0x3E00, (u16)h, 0, 0};
-    return dos(r) ? 0 : -(i32)r.ax;
+    return dos(r) ? 0 : failed(r.ax);
 }
 
 i32 file_delete(const char *name)
 {
     Regs r{0x4100, 0, 0, near_off(name)};
-    return dos(r) ? 0 : -(i32)r.ax;
+    return dos(r) ? 0 : failed(r.ax);
 }
 
 // DOS cannot rename over a file: delete the target, then int 21h/56h
@@ -276,7 +287,7 @@ i32 file_replace(const char *from, const char *to)
                      : "+a"(ax), "=@ccc"(cf)
                      : "d"(near_off(from)), "D"(near_off(to))
                      : "memory");
-    return cf ? -(i32)ax : 0;
+    return cf ? failed(ax) : 0;
 }
 
 int file_kind(const char *name)

@@ -1,9 +1,9 @@
 // probe.js -- the machine state a DOS program must give back, seen before and
 // after RAYCASTR: VEC.COM (tests/emu/vectors.asm, assembled with nasm) prints
 // the int 8, 9, 1Bh and 23h vectors, the int 0, 6 and 24h vectors (FVEC) and
-// a STATE line (BIOS shift flags
-// 40:17h-18h and 40:96h, bytes waiting in the BIOS key buffer, video mode,
-// largest free DOS block).  withProbe(opts) runs it around the program;
+// a STATE line (BIOS shift flags 40:17h-18h and 40:96h, bytes waiting in the
+// BIOS key buffer, video mode, DOS memory held by other programs: a block
+// left behind shows there).  withProbe(opts) runs it around the program;
 // probed(r) gives the lines; checkProbe compares them.
 "use strict";
 const fs = require("fs");
@@ -36,14 +36,14 @@ function probed(r) {
   };
 }
 
-// Vectors, shift flags, key buffer, video mode and free memory as found.
+// Vectors, shift flags, key buffer, video mode and the DOS memory chain as found.
 function checkProbe(check, label, r, { state = true } = {}) {
   const p = probed(r);
   check(p.vec.length === 2 && p.vec[0] === p.vec[1], `${label}: int 8/9/1Bh/23h as found: ${JSON.stringify(p.vec)}`);
   check(p.fvec.length === 2 && p.fvec[0] === p.fvec[1], `${label}: int 0/6/24h as found: ${JSON.stringify(p.fvec)}`);
   if (state)
     check(p.state.length === 2 && p.state[0] === p.state[1],
-      `${label}: BIOS keyboard flags and buffer, video mode, free memory as found: ${JSON.stringify(p.state)}`);
+      `${label}: BIOS keyboard flags and buffer, video mode, DOS memory chain as found: ${JSON.stringify(p.state)}`);
   return p;
 }
 

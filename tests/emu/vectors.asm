@@ -4,7 +4,8 @@
 ; test can compare them before and after RAYCASTR; then the machine state a
 ; program must give back as "STATE ffff kkkk bbbb 00mm llll": the BIOS shift
 ; flags 40:17-18h, 40:96h, the bytes waiting in the BIOS key buffer
-; (tail - head), the video mode and the largest free DOS block (paragraphs).
+; (tail - head), the video mode and the DOS memory other programs hold
+; (paragraphs).
 ; nasm -t -f bin: TASM IDEAL operands, @@ labels; a .COM file, so no
 ; segments and no prelude.
         ORG     100h                    ; a .COM program starts at PSP:100h
@@ -38,10 +39,7 @@
         int     10h                     ; al = video mode
         xor     ah,ah
         call    word4
-        mov     bx,0FFFFh
-        mov     ah,48h
-        int     21h                     ; fails: bx = largest free block
-        mov     ax,bx
+        call    held                    ; ax = memory other programs hold
         call    word4
         mov     dx,crlf
         mov     ah,9
@@ -71,6 +69,33 @@ vecs:   mov     ah,9
 @@done: mov     dx,crlf
         mov     ah,9
         int     21h
+        ret
+
+; held: ax = the paragraphs (MCBs included) of every DOS memory block that
+; is neither free nor VEC.COM's own (its PSP block and environment, whose
+; size follows the batch's variables), walking the MCB chain to its 'Z'
+held:   push    es
+        mov     ah,52h                  ; es:bx = DOS's list of lists
+        int     21h
+        mov     es,[es:bx-2]            ; es = the first MCB
+        xor     dx,dx                   ; dx = 0
+@@mcb:  mov     ax,[es:1]               ; ax = the block's owner (PSP)
+        test    ax,ax                   ; free?
+        jz      short @@skip
+        mov     cx,cs                   ; VEC.COM's own (CS = its PSP)?
+        cmp     ax,cx
+        je      short @@skip
+        add     dx,[es:3]               ; dx += size + 1 (the MCB)
+        inc     dx
+@@skip: cmp     [byte es:0],'Z'         ; the last MCB?
+        je      short @@end
+        mov     ax,es                   ; es = the next MCB
+        add     ax,[es:3]
+        inc     ax
+        mov     es,ax
+        jmp     short @@mcb
+@@end:  mov     ax,dx                   ; ax = dx
+        pop     es
         ret
 
 ; word4: print " " then ax as four hex digits; hex4: without the space
