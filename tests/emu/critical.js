@@ -18,12 +18,17 @@ const { execFileSync } = require("child_process");
 const { harness, paths } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
+const { attack } = require("./observed");
 
 function critCom() {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "crit-")), "CRIT.COM");
   execFileSync("nasm", ["-t", "-f", "bin", path.join(__dirname, "crit.asm"), "-o", out]);
   return fs.readFileSync(out);
 }
+
+// DOSBox-X reports the text screen's size only once it draws a frame of it:
+// the final screenshot waits 300 ms after the batch's end.
+const SETTLE = [{ waitFor: "@@END@@" }, { wait: 300 }];
 
 const CASES = [
   { code: 0, why: "disk write-protected" },
@@ -33,9 +38,10 @@ const CASES = [
 test("critical", async (t) => {
   const exist = Buffer.alloc(480, 7), crit = critCom();
   for (const c of CASES)
-    await t.test(`critical error ${c.code}`, async () => {
-      const r = await harness.run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
-        timeoutMs: 40000, finalShot: true,
+    await t.test(`critical error ${c.code}`, () => attack(`int 24h with code ${c.code} (CRIT.COM), -ro image`,
+      "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
+      const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
+        timeoutMs: 40000, finalShot: true, keys: SETTLE,
         files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 40) },
           { path: "CRIT.COM", contents: crit }],
         before: ["IMGMOUNT A FLOP.IMG -t floppy -ro", `CRIT.COM ${c.code}`],
@@ -49,5 +55,6 @@ test("critical", async (t) => {
       assert.ok(r.files["AFTER.PCX"]?.equals(exist), `code ${c.code}: EXIST.PCX unchanged (${r.files["AFTER.PCX"]?.length} bytes)`);
       checkProbe((ok, msg) => assert.ok(ok, msg), `code ${c.code}`, r);
       assert.ok(r.shellContinued && r.shots.at(-1).width === 720, `code ${c.code}: the shell went on in text mode`);
-    });
+      r.lines.push(text.match(/CRIT calls=.*/)[0]);   // the attack table shows what CRIT.COM saw too
+    }));
 });

@@ -15,6 +15,7 @@ const fs = require("fs");
 const { harness } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { KEY_COM } = require("./refusal");
+const { attack } = require("./observed");
 
 const [EXE, DATA, MAP] = process.argv.slice(2);
 const ROUTINE = "present_frame(Engine*)";
@@ -37,10 +38,10 @@ test("fault", async (t) => {
   const exe = fs.readFileSync(EXE);
   const { at, offset } = site(exe);
   for (const f of FAULTS)
-    await t.test(f.what, async () => {
+    await t.test(f.what, () => attack(`${f.what} planted in present_frame`, "DATA\\FIG1.SCN", async (run) => {
       const patched = Buffer.from(exe);
       Buffer.from(f.code).copy(patched, offset);
-      const r = await harness.run(withProbe({ exe: EXE, data: DATA, args: "DATA\\FIG1.SCN", cycles: "fixed 50000",
+      const r = await run(withProbe({ exe: EXE, data: DATA, args: "DATA\\FIG1.SCN", cycles: "fixed 50000",
         timeoutMs: 30000, finalShot: true,
         files: [{ path: "RAYCASTR.EXE", contents: patched }, { path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
         keys: [{ waitFor: "KEY?" }, { hold: "K", ms: 100 }] }))
@@ -52,5 +53,5 @@ test("fault", async (t) => {
       checkProbe((ok, msg) => assert.ok(ok, msg), f.what, r);
       assert.ok(harness.cleanText(r.raw).includes("GOT:k"), `${f.what}: a key typed afterwards reached int 16h`);
       assert.ok(r.shellContinued && r.shots.at(-1).width === 720, `${f.what}: the shell went on in text mode`);
-    });
+    }));
 });

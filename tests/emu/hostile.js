@@ -12,6 +12,7 @@ const { harness, paths } = require("./common");
 const { dataFile, expectRefusal, keyAfter } = require("./refusal");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
+const { attack } = require("./observed");
 
 const FIG1 = dataFile("FIG1.SCN").toString("latin1");
 const scene = (name, text) => ({ path: `DATA/${name}`, contents: Buffer.from(text, "latin1") });
@@ -56,63 +57,76 @@ test("hostile", async () => {
       why: c.why, level: c.level });
 
   // A trailing Ctrl-Z (DOS editors) ends the file.
-  let r = await harness.run(withProbe({ ...paths(), args: "DATA\\CTRLZ.SCN /POV:96,96,0 /SHOT:Z.PCX", cycles: "fixed 50000",
-    timeoutMs: 30000, files: [scene("CTRLZ.SCN", `${FIG1}\x1a`)], readFiles: ["Z.PCX"] }));
-  check(r.errorlevel === 0 && r.lines.length === 0 && r.files["Z.PCX"]?.length > 128,
-    `Ctrl-Z at the end: errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
-  checkProbe(check, "Ctrl-Z at the end", r);
+  await attack("Ctrl-Z at the end", "DATA\\CTRLZ.SCN /POV:96,96,0 /SHOT:Z.PCX", async (run) => {
+    const r = await run(withProbe({ ...paths(), args: "DATA\\CTRLZ.SCN /POV:96,96,0 /SHOT:Z.PCX", cycles: "fixed 50000",
+      timeoutMs: 30000, files: [scene("CTRLZ.SCN", `${FIG1}\x1a`)], readFiles: ["Z.PCX"] }));
+    check(r.errorlevel === 0 && r.lines.length === 0 && r.files["Z.PCX"]?.length > 128,
+      `Ctrl-Z at the end: errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
+    checkProbe(check, "Ctrl-Z at the end", r);
+  });
 
   // 2. A full disk: the old A:\EXIST.PCX stays as it was, no temporary left.
   const exist = Buffer.alloc(480, 7);
-  r = await harness.run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
-    timeoutMs: 40000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 2) }],
-    before: ["IMGMOUNT A FLOP.IMG -t floppy"],
-    then: ["COPY A:\\EXIST.PCX C:\\AFTER.PCX", "IF EXIST A:\\RCTMP*.* ECHO TEMPORARY LEFT"], readFiles: ["AFTER.PCX"] }));
-  check(r.errorlevel === 4 && r.lines.length === 1 && /^RAYCASTR: A:\\EXIST\.PCX: disk full$/.test(r.lines[0]),
-    `disk full: errorlevel ${r.errorlevel} = 4, ${JSON.stringify(r.lines)}`);
-  check(r.files["AFTER.PCX"]?.equals(exist), `disk full: the old EXIST.PCX unchanged (${r.files["AFTER.PCX"]?.length} bytes)`);
-  check(!harness.cleanText(r.raw).includes("TEMPORARY LEFT"), "disk full: no temporary left on A:");
-  checkProbe(check, "disk full", r);
+  await attack("disk full under an existing file (IMGMOUNT)", "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
+      timeoutMs: 40000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 2) }],
+      before: ["IMGMOUNT A FLOP.IMG -t floppy"],
+      then: ["COPY A:\\EXIST.PCX C:\\AFTER.PCX", "IF EXIST A:\\RCTMP*.* ECHO TEMPORARY LEFT"], readFiles: ["AFTER.PCX"] }));
+    check(r.errorlevel === 4 && r.lines.length === 1 && /^RAYCASTR: A:\\EXIST\.PCX: disk full$/.test(r.lines[0]),
+      `disk full: errorlevel ${r.errorlevel} = 4, ${JSON.stringify(r.lines)}`);
+    check(r.files["AFTER.PCX"]?.equals(exist), `disk full: the old EXIST.PCX unchanged (${r.files["AFTER.PCX"]?.length} bytes)`);
+    check(!harness.cleanText(r.raw).includes("TEMPORARY LEFT"), "disk full: no temporary left on A:");
+    checkProbe(check, "disk full", r);
+  });
 
-  // 3. A write-protected disk: DOS's critical error (int 24h) is failed, not
-  // asked about (Abort, Retry, Fail? in graphics mode); the file stays.
-  r = await harness.run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
-    timeoutMs: 40000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 40) }],
-    before: ["IMGMOUNT A FLOP.IMG -t floppy -ro"],
-    then: ["COPY A:\\EXIST.PCX C:\\AFTER.PCX"], readFiles: ["AFTER.PCX"] }));
-  check(r.errorlevel === 4 && r.lines.length === 1 && /^RAYCASTR: A:\\EXIST\.PCX: /.test(r.lines[0]),
-    `write-protected: errorlevel ${r.errorlevel} = 4, ${JSON.stringify(r.lines)}`);
-  check(r.files["AFTER.PCX"]?.equals(exist), `write-protected: EXIST.PCX unchanged (${r.files["AFTER.PCX"]?.length} bytes)`);
-  checkProbe(check, "write-protected", r);
+  // 3. A write-protected disk (IMGMOUNT -ro): DOSBox-X's DOS returns error 19
+  // (emu_critical shows the int 24h path); the file stays.
+  await attack("write-protected disk (IMGMOUNT -ro)", "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
+      timeoutMs: 40000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 40) }],
+      before: ["IMGMOUNT A FLOP.IMG -t floppy -ro"],
+      then: ["COPY A:\\EXIST.PCX C:\\AFTER.PCX"], readFiles: ["AFTER.PCX"] }));
+    check(r.errorlevel === 4 && r.lines.length === 1 && /^RAYCASTR: A:\\EXIST\.PCX: /.test(r.lines[0]),
+      `write-protected: errorlevel ${r.errorlevel} = 4, ${JSON.stringify(r.lines)}`);
+    check(r.files["AFTER.PCX"]?.equals(exist), `write-protected: EXIST.PCX unchanged (${r.files["AFTER.PCX"]?.length} bytes)`);
+    checkProbe(check, "write-protected", r);
+  });
 
   // A good write replaces the old file and leaves no temporary.
-  r = await harness.run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:EXIST.PCX", cycles: "fixed 50000",
-    timeoutMs: 30000, files: [{ path: "EXIST.PCX", contents: exist }], then: ["IF EXIST RCTMP*.* ECHO TEMPORARY LEFT"],
-    readFiles: ["EXIST.PCX"] }));
-  check(r.errorlevel === 0 && r.files["EXIST.PCX"]?.length > 480 && r.files["EXIST.PCX"][0] === 10 &&
-    !harness.cleanText(r.raw).includes("TEMPORARY LEFT"), `replace: errorlevel ${r.errorlevel}, ${r.files["EXIST.PCX"]?.length} bytes`);
+  await attack("/SHOT over an existing file", "DATA\\FIG1.SCN /SHOT:EXIST.PCX", async (run) => {
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:EXIST.PCX", cycles: "fixed 50000",
+      timeoutMs: 30000, files: [{ path: "EXIST.PCX", contents: exist }], then: ["IF EXIST RCTMP*.* ECHO TEMPORARY LEFT"],
+      readFiles: ["EXIST.PCX"] }));
+    check(r.errorlevel === 0 && r.files["EXIST.PCX"]?.length > 480 && r.files["EXIST.PCX"][0] === 10 &&
+      !harness.cleanText(r.raw).includes("TEMPORARY LEFT"), `replace: errorlevel ${r.errorlevel}, ${r.files["EXIST.PCX"]?.length} bytes`);
+  });
 
   // 5. Ctrl-C and Ctrl-Break while the scene loads (slowly, at 1000 cycles):
   // errorlevel 5, the one message, no report.
-  for (const [label, key] of [["Ctrl-C", C], ["Ctrl-Break", PAUSE]]) {
-    r = await harness.run(withProbe({ ...paths(), args: "DATA\\DEMO.SCN /FRAMES:50", cycles: "fixed 1000", timeoutMs: 60000,
-      keys: [{ wait: 400 }, ...chord(key)] }));
+  for (const [label, key] of [["Ctrl-C", C], ["Ctrl-Break", PAUSE]])
+    await attack(`${label} while loading (1000 cycles)`, "DATA\\DEMO.SCN /FRAMES:50", async (run) => {
+      const r = await run(withProbe({ ...paths(), args: "DATA\\DEMO.SCN /FRAMES:50", cycles: "fixed 1000", timeoutMs: 60000,
+        keys: [{ wait: 400 }, ...chord(key)] }));
+      check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
+        `${label} while loading: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
+      checkProbe(check, `${label} while loading`, r, { state: false });
+    });
+  await attack("Ctrl-C during /SELFTEST", "DATA\\FIG1.SCN /SELFTEST", async (run) => {
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SELFTEST", cycles: "fixed 20000", timeoutMs: 60000,
+      keys: [{ waitVideo: "640x400" }, { wait: 300 }, ...chord(C)] }));
     check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
-      `${label} while loading: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
-    checkProbe(check, `${label} while loading`, r, { state: false });
-  }
-  r = await harness.run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SELFTEST", cycles: "fixed 20000", timeoutMs: 60000,
-    keys: [{ waitVideo: "640x400" }, { wait: 300 }, ...chord(C)] }));
-  check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
-    `Ctrl-C during /SELFTEST: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
-  checkProbe(check, "Ctrl-C during /SELFTEST", r, { state: false });   // Ctrl may still be held as it ends
+      `Ctrl-C during /SELFTEST: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
+    checkProbe(check, "Ctrl-C during /SELFTEST", r, { state: false });   // Ctrl may still be held as it ends
+  });
 
   // Keys typed while loading do not reach the next program.
   await keyAfter("D typed while loading", "DATA\\DEMO.SCN /FRAMES:30", 0, [{ hold: "D", ms: 60 }]);
 
   // A Shift held when RAYCASTR starts and released while it runs is up after it.
-  r = await harness.run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN", cycles: "fixed 50000", timeoutMs: 30000,
-    keys: [{ press: SHIFT }, { waitVideo: "640x400" }, { wait: 500 }, { release: SHIFT }, { wait: 200 }, { hold: "ESC", ms: 150 }] }));
-  check(r.errorlevel === 0, `Shift held at the start: errorlevel ${r.errorlevel}`);
-  checkProbe(check, "Shift held at the start", r);
+  await attack("Shift held at the start", "DATA\\FIG1.SCN", async (run) => {
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN", cycles: "fixed 50000", timeoutMs: 30000,
+      keys: [{ press: SHIFT }, { waitVideo: "640x400" }, { wait: 500 }, { release: SHIFT }, { wait: 200 }, { hold: "ESC", ms: 150 }] }));
+    check(r.errorlevel === 0, `Shift held at the start: errorlevel ${r.errorlevel}`);
+    checkProbe(check, "Shift held at the start", r);
+  });
 });
