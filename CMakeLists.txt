@@ -60,6 +60,12 @@ foreach(view 160x80 320x160)
   string(SUBSTRING "RC${name}" 0 8 name)
   dos_executable(NAME ${name}.EXE ${RAYCASTR_DOS} DEFINES RC_VIEW_W=${w} RC_VIEW_H=${h})
 endforeach()
+# RCNOFX.EXE (not shipped): the program without the effects code (effects.h:
+# RC_NO_EFFECTS), what docs/effects.md measures the plain set against.
+option(RC_NOFX "also build RCNOFX.EXE, RAYCASTR without the effects code" OFF)
+if(RC_NOFX)
+  dos_executable(NAME RCNOFX.EXE ${RAYCASTR_DOS} DEFINES RC_NO_EFFECTS=1)
+endif()
 # BLITTEST.EXE, as the seed shipped: block-move rates into system and video
 # memory (docs/performance.md).
 dos_executable(NAME BLITTEST.EXE

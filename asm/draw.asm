@@ -4,11 +4,26 @@
         INCLUDE "tasm.inc"
         IDEAL
         P386
-        INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX TEXTURE_BYTES MAX_HEIGHT LIGHT_BUFFER, Slice View
+        INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX STYLES TEXTURE_BYTES MAX_HEIGHT LIGHT_OFFSET LIGHT_BUFFER, Slice View
 
         PUBLIC  asm_draw_walls, asm_fill_floor_ceiling, asm_scalers
-        PUBLIC  asm_clipped, asm_clipped_seg, asm_lit_scalers, asm_lit_clipped, asm_lit_clipped_seg
-        PUBLIC  asm_walls_lit, asm_walls_flat, asm_walls_flat_lit
+        PUBLIC  asm_clipped, asm_clipped_seg
+; The colormap (effects.h): at LIGHT_OFFSET in FRAME, or in the 320x160
+; build light_dgroup in DGROUP, reached with SS.  Either is 256-aligned.
+IF LIGHT_IN_DGROUP
+        EXTRN   light_dgroup:BYTE
+%define LIGHT_MAP light_dgroup
+%define LIGHT_SEG ss
+ELSE
+%define LIGHT_MAP LIGHT_OFFSET
+%define LIGHT_SEG gs
+ENDIF
+
+; RC_NO_EFFECTS (effects.h, the measuring build RCNOFX.EXE): only the plain drawer.
+IFNDEF RC_NO_EFFECTS
+        PUBLIC  asm_lit_scalers, asm_lit_clipped, asm_lit_clipped_seg
+        PUBLIC  asm_walls_lit_both, asm_walls_lit_dist, asm_walls_lit_side, asm_walls_flat, asm_walls_flat_lit
+ENDIF
 
         UDATASEG
 asm_scalers     dd VIEW_H+1 dup (?)     ; u32 asm_scalers[rows]: far (offset, segment) of each scaler
@@ -16,14 +31,16 @@ asm_clipped     dw MAX_HEIGHT-VIEW_H dup (?) ; u16 asm_clipped[rows-VIEW_H-1]: o
 clipped_far     dw ?                    ; far pointer being called: offset (asm_clipped[...])
 asm_clipped_seg dw ?                    ;   and segment (u16 asm_clipped_seg: the clipped scalers')
 slices_end      dw ?                    ; &v->slice[VIEW_W]
+IFNDEF RC_NO_EFFECTS
 height_table    dw ?                    ; h->height (lit and flat drawers)
-texture_base    dw ?                    ; textures - TEXTURE_BYTES (asm_walls_lit)
-colormap        dw ?                    ; the colormap's offset in FRAME (lit drawers)
+style_base      dw STYLES+1 dup (?)     ; u16 style_base[s]: textures + (s-1) * TEXTURE_BYTES (lit drawers)
+colormap        dw ?                    ; the colormap's offset in FRAME (flat lit drawer)
 flat_colours    dw ?                    ; p->flat (flat drawers)
-asm_lit_scalers dd VIEW_H+1 dup (?)     ; the same for the lit scalers (asm_walls_lit)
+asm_lit_scalers dd VIEW_H+1 dup (?)     ; the same for the lit scalers (asm_walls_lit_*)
 asm_lit_clipped dw MAX_HEIGHT-VIEW_H dup (?)
 lit_clipped_far dw ?                    ; far pointer being called: offset (asm_lit_clipped[...])
 asm_lit_clipped_seg dw ?                ;   and segment (the lit clipped scalers')
+ENDIF
 
         CODESEG
 ; extern "C" void asm_draw_walls(const View *v, const i16 *height,
@@ -142,78 +159,110 @@ PROC    clipped NEAR
         RET
 ENDP    clipped
 
-; extern "C" void asm_walls_lit(const View *v, const i16 *height,
-;     const u8 AUX *textures, u8 FRAME *screen, const u8 FRAME *cmap,
-;     u32 shift, u32 side_mask)
-; walls_textured_lit (src/render/draw.cpp): each slice through its colormap
-; row (distance >> shift) + (side & side_mask).  The lit compiled scalers
-; (asm_lit_scalers, src/dos/scale.cpp) look the row up once per texel load,
-; i.e. only where the texel changes: `mov al,[fs:si+t]` `xlatb` then the
-; stores `mov [di+d],al`, with DS = FRAME and ds:bx = the row.  So the loop
-; runs with DS = FRAME and reaches its own data through SS (= DGROUP): BP
-; is the slice pointer.
-PROC    asm_walls_lit v:word, height:word, textures:word, screen:word, cmap:word, shift:dword, side_mask:dword
-        USES    ebp, ebx, esi, edi, ds
+IFNDEF RC_NO_EFFECTS
+; extern "C" void asm_walls_lit_both(const View *v, const i16 *height,
+;     const u8 AUX *textures, u8 FRAME *screen)    (shading or fog + sidelight)
+; extern "C" void asm_walls_lit_dist(...)         (shading or fog)
+; extern "C" void asm_walls_lit_side(...)         (sidelight)
+; walls_textured_lit (src/render/draw.cpp) for the plan's shift and
+; side_mask, one loop each so that no column tests them: each slice through
+; its colormap row (distance >> LIGHT_SHIFT) + side, or side alone, of the
+; colormap LIGHT_MAP.  That is a multiple of 256, so the row
+; is all in BH: with LIGHT_SHIFT = 7, d * 2 has d >> 7 in its high byte.
+; The lit compiled scalers (asm_lit_scalers, src/dos/scale.cpp) look the row
+; up once per texel load, i.e. only where the texel changes: `mov
+; al,[fs:si+t]` `xlatb` then the stores `mov [di+d],al`, with DS = FRAME and
+; ds:bx = the row (`ss xlatb` if the colormap is in DGROUP).  So the loop runs with DS = FRAME and reaches its own
+; data through SS (= DGROUP): BP is the slice pointer.  A style's texture
+; comes from style_base, filled per frame: one add a column.
+%macro LIT_WALLS 2                      ; %1 = 1: shading or fog, %2 = 1: sidelight
         mov     bp,[v]                  ; bp = &v->slice[0]
         movzx   edx,[word height]       ; edx = height (the table)
-        mov     ax,[textures]           ; texture_base = textures - TEXTURE_BYTES
-        sub     ax,TEXTURE_BYTES
-        mov     [texture_base],ax
         mov     di,[screen]             ; di = screen + i, i = 0
-        mov     ax,[cmap]               ; colormap = cmap
-        mov     [colormap],ax
-        mov     cl,[shift]              ; cl = shift
-        mov     ch,[side_mask]          ; ch = side_mask
+        mov     ax,[textures]           ; style_base[s] = textures + (s-1) * TEXTURE_BYTES
+        call    fill_style_base
         lea     ax,[bp+View.farthest]   ; slices_end = &v->slice[VIEW_W]
         mov     [slices_end],ax
         mov     ax,gs                   ; ds = FRAME (the lit scalers' stores, xlatb)
         mov     ds,ax
 ; register map of the column loop:
 ;   ss:bp = &v->slice[i]    ds = gs = FRAME    di = screen + i
-;   fs:si = texture column    eax = rows    ds:bx = the colormap row
-;   cl = shift    ch = side_mask    edx = height (the table)
-@@col:  mov     ah,[bp+Slice.style]     ; ah = s.style
-        test    ah,ah                   ; !s.style: nothing hit, drawn as void
-        jz      @@void
-        shl     ah,4                    ; ax = style * 4096
-        mov     al,0
-        movzx   si,[byte bp+Slice.texcol] ; si = s.texcol * 64
+;   fs:si = texture column    ebx = style, then ds:bx = the colormap row
+;   eax = distance, then rows    edx = height (the table)
+%%col:  movzx   ebx,[byte bp+Slice.style] ; ebx = s.style
+        test    bx,bx                   ; !s.style: nothing hit, drawn as void
+        jz      %%void
+        movzx   si,[byte bp+Slice.texcol] ; si = textures + (style-1) * 4096 + texcol * 64
         shl     si,6
-        add     si,ax                   ; si = textures + (style-1) * 4096 + texcol * 64
-        add     si,[ss:texture_base]
-        mov     bx,[bp+Slice.distance]  ; bl = s.distance >> shift (bh = 0)
-        shr     bx,cl
-        mov     al,[bp+Slice.side]      ;    + (s.side & side_mask): the row
-        and     al,ch
-        add     bl,al
-        xchg    bl,bh                   ; bx = cmap + row * 256
-        add     bx,[ss:colormap]
-        movzx   eax,[word bp+Slice.distance] ; eax = rows = height[s.distance]
-        movzx   eax,[word ss:edx+eax*2]
+        add     si,[ss:ebx*2+style_base]
+        movzx   eax,[word bp+Slice.distance] ; eax = s.distance
+IF %1
+        lea     bx,[eax*2+LIGHT_MAP]    ; bh = cmap / 256 + (d >> 7): row d >> LIGHT_SHIFT
+        mov     bl,0                    ; bx = cmap + row * 256
+ELSE
+        mov     bx,LIGHT_MAP            ; bx = cmap: row 0
+ENDIF
+IF %2
+        add     bh,[bp+Slice.side]      ;   + s.side * 256 (side_mask = 1)
+ENDIF
+        movzx   eax,[word ss:edx+eax*2] ; eax = rows = height[s.distance]
         cmp     ax,VIEW_H               ; rows > VIEW_H: clipped
-        ja      short @@clip
+        ja      short %%clip
         call    far [ss:eax*4+asm_lit_scalers] ; asm_lit_scalers[rows](): the slice, lit
-@@next: inc     di                      ; ++i
+%%next: inc     di                      ; ++i
         add     bp,Slice_size
         cmp     bp,[ss:slices_end]      ; i < VIEW_W
-        jne     @@col
+        jne     %%col
         RET
-@@clip: call    lit_clip_slice          ; the slice, lit, clipped to the view
-        jmp     short @@next
-@@void: push    bp                      ; void_slice with bp = rows * 4
-        movzx   eax,[word bp+Slice.distance]
+%%clip: call    lit_clip_slice          ; the slice, lit, clipped to the view
+        jmp     short %%next
+%%void: call    lit_void_slice          ; nothing hit: the slice is void
+        jmp     short %%next
+%endmacro
+
+; style_base[s] = ax + (s-1) * TEXTURE_BYTES for s = 1..STYLES.  Changes ax.
+PROC    fill_style_base NEAR
+%assign k 1
+%rep STYLES
+        mov     [style_base+k*2],ax     ; style_base[k] = ax
+        add     ax,TEXTURE_BYTES        ; ax += TEXTURE_BYTES
+%assign k k+1
+%endrep
+        RET
+ENDP    fill_style_base
+
+; void_slice for the lit loops: ss:bp = the slice, edx = height (the table).
+; Clobbers eax, si.
+PROC    lit_void_slice NEAR
+        push    bp                      ; void_slice with bp = rows * 4
+        movzx   eax,[word bp+Slice.distance] ; bp = height[s.distance] * 4
         mov     bp,[ss:edx+eax*2]
         shl     bp,2
-        call    void_slice
+        call    void_slice              ; the rows, colour 0
         pop     bp
-        jmp     short @@next
-ENDP    asm_walls_lit
+        RET
+ENDP    lit_void_slice
+
+PROC    asm_walls_lit_both v:word, height:word, textures:word, screen:word
+        USES    ebp, ebx, esi, edi, ds
+        LIT_WALLS 1, 1                  ; row (d >> LIGHT_SHIFT) + side
+ENDP    asm_walls_lit_both
+
+PROC    asm_walls_lit_dist v:word, height:word, textures:word, screen:word
+        USES    ebp, ebx, esi, edi, ds
+        LIT_WALLS 1, 0                  ; row d >> LIGHT_SHIFT
+ENDP    asm_walls_lit_dist
+
+PROC    asm_walls_lit_side v:word, height:word, textures:word, screen:word
+        USES    ebp, ebx, esi, edi, ds
+        LIT_WALLS 0, 1                  ; row side
+ENDP    asm_walls_lit_side
 
 ; A lit slice taller than the view (rows = eax > VIEW_H): its lit compiled
 ; scaler asm_lit_clipped[rows - VIEW_H - 1] in segment asm_lit_clipped_seg,
 ; or if that is 0 (no room at this height scale) the column translated
 ; through the row into LIGHT_BUFFER and drawn from there by `clipped`.
-; ds = FRAME, ds:bx = row, fs:si = texture column, di = screen + i.
+; ds = FRAME, bx = row, fs:si = texture column, di = screen + i.
 ; Changes eax only.
 PROC    lit_clip_slice NEAR
         push    bp
@@ -226,14 +275,19 @@ PROC    lit_clip_slice NEAR
         call    far [ss:lit_clipped_far] ; the lit clipped scaler: the slice
         pop     bp
         RET
-@@own:
-%assign texel 0
-%rep TEX
-        mov     al,[fs:si+texel]        ; buffer[texel] = row[texcol[texel]]
+@@own:  push    bp                      ; for (t = 0; t < TEX; ++t)  (bp = t)
+        xor     bp,bp
+@@tex:  mov     al,[fs:bp+si]           ;   buffer[t] = row[texcol[t]]
+IF LIGHT_IN_DGROUP
+        ss xlatb
+ELSE
         xlatb
-        mov     [LIGHT_BUFFER+texel],al
-%assign texel texel+1
-%endrep
+ENDIF
+        mov     [ds:bp+LIGHT_BUFFER],al
+        inc     bp
+        cmp     bp,TEX
+        jb      short @@tex
+        pop     bp                      ; bp = rows * 2
         add     bp,bp                   ; bp = rows * 4
         push    fs                      ; fs:si = FRAME:LIGHT_BUFFER
         mov     ax,ds
@@ -244,6 +298,8 @@ PROC    lit_clip_slice NEAR
         pop     bp
         RET
 ENDP    lit_clip_slice
+
+ENDIF
 
 ;---------------------------------------------------------------------------
 ; void_slice: a column whose ray hit nothing (draw_column's void): rows =
@@ -268,6 +324,7 @@ PROC    void_slice NEAR
 @@done: RET
 ENDP    void_slice
 
+IFNDEF RC_NO_EFFECTS
 ; extern "C" void asm_walls_flat(const View *v, const i16 *height,
 ;     const u8 *flat, u8 FRAME *screen)
 ; extern "C" void asm_walls_flat_lit(const View *v, const i16 *height,
@@ -324,7 +381,7 @@ IF %1
         mov     dl,al
         add     dx,[colormap]
         xchg    dx,si                   ; al = row[flat[s.style]]
-        mov     al,[gs:si]
+        mov     al,[LIGHT_SEG:si]
         xchg    dx,si
 ENDIF
         imul    bp,bp,-5                ; bp = stores_end - rows * 5
@@ -358,6 +415,7 @@ stores:
 %endrep
 stores_end:
         RET                             ; back to the flat drawer
+ENDIF
 
 ; extern "C" void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top,
 ;                                        i32 bottom, u8 ceiling, u8 floor)

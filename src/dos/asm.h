@@ -27,15 +27,18 @@ void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8
 void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
 void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
 void asm_present_view(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);
-void asm_walls_lit(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen, const u8 FRAME *cmap,
-                   u32 shift, u32 side_mask);
+// walls_textured_lit with the colormap at light_map(), for side_mask 1 and
+// shift LIGHT_SHIFT (both), side_mask 0 (dist) or shift NO_LIGHT_SHIFT (side)
+void asm_walls_lit_both(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
+void asm_walls_lit_dist(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
+void asm_walls_lit_side(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
 void asm_walls_flat(const View *v, const i16 *height, const u8 *flat, u8 FRAME *screen);
-void asm_walls_flat_lit(const View *v, const i16 *height, const u8 *flat, u8 FRAME *screen, const u8 FRAME *cmap,
+void asm_walls_flat_lit(const View *v, const i16 *height, const u8 *flat, u8 FRAME *screen, const light_u8 *cmap,
                         u32 shift, u32 side_mask);
 extern u32 asm_scalers[VIEW_H + 1];          // far (segment << 16 | offset) of the scaler per height
 extern u16 asm_clipped[MAX_HEIGHT - VIEW_H]; // offset of the scaler per height VIEW_H+1.. (0: none)
 extern u16 asm_clipped_seg;                  // their segment
-extern u32 asm_lit_scalers[VIEW_H + 1];      // the same for the lit scalers (asm_walls_lit)
+extern u32 asm_lit_scalers[VIEW_H + 1];      // the same for the lit scalers (asm_walls_lit_*)
 extern u16 asm_lit_clipped[MAX_HEIGHT - VIEW_H];
 extern u16 asm_lit_clipped_seg;
 }

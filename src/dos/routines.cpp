@@ -12,7 +12,9 @@ static_assert(sizeof(Slice) == 8 && __builtin_offsetof(Slice, distance) == 2 && 
                   __builtin_offsetof(Slice, side) == 6,
               "Slice layout");
 static_assert(__builtin_offsetof(View, farthest) == VIEW_W * 8, "View layout");
-static_assert(!GAME_VIEW || (LIGHT_BUFFER == 44658 && LIGHT_BUFFER + TEX <= 0x10000), "asm/draw.asm: LIGHT_BUFFER");
+static_assert(!GAME_VIEW || (LIGHT_BUFFER == 40050 && LIGHT_BUFFER + TEX <= LIGHT_OFFSET),
+              "asm/draw.asm: LIGHT_BUFFER");
+static_assert(LIGHT_OFFSET % 256 == 0 && LIGHT_SHIFT == 7, "asm_walls_lit_*: the row is (d * 2) >> 8 in BH");
 static_assert(__builtin_offsetof(WallMaps, ywall) == WALLMAP_SIZE, "WallMaps layout");
 static_assert(__builtin_offsetof(TrigTables, xstep_y) == 2 * ANGLES * 4 &&
                   __builtin_offsetof(TrigTables, view_cos) == 6 * ANGLES * 4,
@@ -28,10 +30,15 @@ void textured_asm(const View *v, const HeightTables *h, const WallPaint *p)
     else walls_textured(v, h, p);
 }
 
+#ifndef RC_NO_EFFECTS
+// One asm loop per light choice of plan_light (without shading a lit plan
+// has sidelight), so that no column tests it; p->cmap is light_map().
 void textured_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 {
-    if (scalers_usable(h, true)) asm_walls_lit(v, h->height, p->textures, p->screen, p->cmap, p->shift, p->side_mask);
-    else walls_textured_lit(v, h, p);
+    if (!scalers_usable(h, true)) walls_textured_lit(v, h, p);
+    else if (p->shift == NO_LIGHT_SHIFT) asm_walls_lit_side(v, h->height, p->textures, p->screen);
+    else if (p->side_mask) asm_walls_lit_both(v, h->height, p->textures, p->screen);
+    else asm_walls_lit_dist(v, h->height, p->textures, p->screen);
 }
 
 void flat_asm(const View *v, const HeightTables *h, const WallPaint *p)
@@ -43,10 +50,15 @@ void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 {
     asm_walls_flat_lit(v, h->height, p->flat, p->screen, p->cmap, p->shift, p->side_mask);
 }
+#endif
 } // namespace
 
 const Routines FAST_ROUTINES = {asm_gen_view,
                                 asm_fill_floor_ceiling,
                                 asm_blit,
                                 asm_present_view,
+#ifdef RC_NO_EFFECTS // effects.h: plan_for
+                                {textured_asm, textured_asm, textured_asm, textured_asm}};
+#else
                                 {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};
+#endif

@@ -28,7 +28,7 @@ namespace {
 //     height: every clipped height fits up to height scale 11000 (10000:
 //     73 heights, 54 KB); at 20000 heights 121..253 do.
 // One set of scalers: the plain ones (asm_draw_walls) or the lit ones
-// (asm_walls_lit), each in its own segments, built the first time a frame
+// (asm_walls_lit_*), each in its own segments, built the first time a frame
 // of its kind is drawn: a scene builds the one set its plan uses
 // (/SELFTEST both).
 struct Set {
@@ -41,8 +41,12 @@ struct Set {
     i32 checked_scale; // the height scale last checked
     bool usable;       // false: draw with the C++ drawer
 };
+#ifdef RC_NO_EFFECTS // effects.h: plan_for; no lit set
+Set sets[1] = {{false, asm_scalers, asm_clipped, &asm_clipped_seg, {}, {}, false, -1, false}};
+#else
 Set sets[2] = {{false, asm_scalers, asm_clipped, &asm_clipped_seg, {}, {}, false, -1, false},
                {true, asm_lit_scalers, asm_lit_clipped, &asm_lit_clipped_seg, {}, {}, false, -1, false}};
+#endif
 constexpr u32 CLIPPED_BYTES = 0x10000;
 
 // Row 0's texel offset, the step, the first row and the rows drawn.
@@ -68,7 +72,9 @@ struct Shape {
 //     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
 // so the colormap is looked up once per texel load, not per pixel, and the
 // store is a byte shorter (the lit set is 57 KB at 240x120, the plain 59).
-constexpr u16 load_bytes(bool lit) { return lit ? 5 : 4; }
+// With the colormap in DGROUP (effects.h: 320x160) the look-up is 36 D7,
+// ss xlatb.
+constexpr u16 load_bytes(bool lit) { return lit ? 5 + LIGHT_IN_DGROUP : 4; }
 constexpr u16 store_bytes(bool lit) { return lit ? 4 : 5; }
 
 // The bytes emit(height, lit) makes, counted without making them: a store a
@@ -96,7 +102,8 @@ u16 emit(i32 height, bool lit, u8 AUX *out)
         u16 t = (u16)(offset >> 16);
         if (t != last) {
             *(u32 AUX *)o = 0x00448A64u | (u32)t << 24; // mov al,[fs:si+t]
-            if (lit) o[4] = 0xD7;                       // xlatb
+            if (lit && LIGHT_IN_DGROUP) o[4] = 0x36;    // ss
+            if (lit) o[load_bytes(lit) - 1] = 0xD7;     // xlatb
             o += load_bytes(lit);
             last = t;
         }

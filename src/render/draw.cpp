@@ -18,7 +18,7 @@ void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, 
 }
 
 // draw_slice with every texel looked up in the colormap row `row`.
-void draw_slice_lit(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step, const u8 FRAME *row)
+void draw_slice_lit(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step, const light_u8 *row)
 {
     for (; rows >= 4; rows -= 4, dst += 4 * VIEW_W) {
         dst[0] = row[texcol[offset >> 16]];
@@ -89,7 +89,7 @@ static i32 visible(const Slice &c, const HeightTables *h, i32 *top)
     return VIEW_H;
 }
 
-static const u8 FRAME *light_row(const Slice &c, const WallPaint *p)
+static const light_u8 *light_row(const Slice &c, const WallPaint *p)
 {
     return p->cmap + (((u32)c.distance >> p->shift) + (c.side & p->side_mask)) * 256;
 }

@@ -31,4 +31,4 @@ void walls_textured(const View *v, const HeightTables *h, const WallPaint *p);
 void walls_textured_lit(const View *v, const HeightTables *h, const WallPaint *p);
 void walls_flat(const View *v, const HeightTables *h, const WallPaint *p);
 void walls_flat_lit(const View *v, const HeightTables *h, const WallPaint *p);
-void draw_slice_lit(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step, const u8 FRAME *row);
+void draw_slice_lit(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step, const light_u8 *row);

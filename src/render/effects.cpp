@@ -2,14 +2,6 @@
 #include "render/effects.h"
 #include "base/scene.h"
 
-DrawPlan plan_for(u32 effects)
-{
-    bool light = effects & (FX_SHADING | FX_SIDELIGHT | FX_FOG);
-    WallKind walls = effects & FX_TEXTURES ? (light ? WallKind::TEXTURED_LIT : WallKind::TEXTURED)
-                                           : (light ? WallKind::FLAT_LIT : WallKind::FLAT);
-    return DrawPlan{effects, walls, (effects & FX_FLOORCEIL) != 0, (effects & FX_FACE) != 0, light};
-}
-
 void plan_light(u32 effects, WallPaint *p)
 {
     p->shift = effects & (FX_SHADING | FX_FOG) ? LIGHT_SHIFT : NO_LIGHT_SHIFT;
@@ -67,7 +59,11 @@ u8 fogged(const u8 *pal, int c, int k)
 }
 } // namespace
 
-void build_colormap(u8 FRAME *cmap, const u8 *palette, bool fog)
+#if LIGHT_IN_DGROUP
+alignas(256) u8 light_dgroup[LIGHT_BYTES];
+#endif
+
+void build_colormap(light_u8 *cmap, const u8 *palette, bool fog)
 {
     for (int k = 0; k < LIGHT_ROWS; ++k)
         for (int c = 0; c < 256; ++c) cmap[k * 256 + c] = fog ? fogged(palette, c, k) : darker(c, k);

@@ -118,13 +118,13 @@ bool engine_plan(Engine *e, u32 effects)
     Colormap kind = effects & FX_FOG ? Colormap::FOG : Colormap::DARKNESS;
     if (plan.light && e->cmap != kind) {
         plat::bind_frame(e->frame);
-        build_colormap(frame_ptr<u8>(e->frame) + LIGHT_OFFSET, e->palette, kind == Colormap::FOG);
+        build_colormap(light_map(e->frame), e->palette, kind == Colormap::FOG);
         e->cmap = kind;
     }
     e->plan = plan;
     e->paint.textures = aux_ptr<u8>(e->textures);
     e->paint.screen = frame_ptr<u8>(e->frame);
-    e->paint.cmap = frame_ptr<u8>(e->frame) + LIGHT_OFFSET;
+    e->paint.cmap = light_map(e->frame);
     plan_light(effects, &e->paint);
     return true;
 }

@@ -12,11 +12,26 @@ constexpr u32 SCREEN_BYTES = VIEW_W * VIEW_H;
 constexpr u32 FACE_BYTES = FACE_W * FACE_H;
 constexpr u32 FACE_OFFSET = SCREEN_BYTES;
 constexpr u32 FRAME_SEGMENT_BYTES = FACE_OFFSET + FACE_FRAMES * FACE_BYTES;
-// Only for a plan with light (effects.h): the colormap and the asm lit
-// drawer's one-column buffer follow the faces.
-constexpr u32 LIGHT_OFFSET = FRAME_SEGMENT_BYTES;
-constexpr u32 LIGHT_BUFFER = LIGHT_OFFSET + LIGHT_BYTES;
-constexpr u32 LIT_FRAME_SEGMENT_BYTES = LIGHT_BUFFER + TEX;
+// Only for a plan with light (effects.h): the asm lit drawer's one-column
+// buffer and the colormap follow the faces, the colormap on the next 256-byte
+// boundary so that a row's offset is (LIGHT_OFFSET / 256 + row) * 256: the
+// asm lit drawers form it in the high byte alone (asm/draw.asm).
+// With LIGHT_IN_DGROUP (effects.h) only the buffer is in the frame segment.
+constexpr u32 LIGHT_BUFFER = FRAME_SEGMENT_BYTES;
+constexpr u32 LIGHT_OFFSET = (LIGHT_BUFFER + TEX + 255) & ~255u;
+static_assert(LIGHT_IN_DGROUP == (LIGHT_OFFSET + LIGHT_BYTES > 0x10000), "the colormap's place (effects.h)");
+constexpr u32 LIT_FRAME_SEGMENT_BYTES = LIGHT_IN_DGROUP ? LIGHT_BUFFER + TEX : LIGHT_OFFSET + LIGHT_BYTES;
+
+// The colormap of a lit plan (the frame segment bound to FRAME).
+inline light_u8 *light_map(Far frame)
+{
+#if LIGHT_IN_DGROUP
+    (void)frame;
+    return light_dgroup;
+#else
+    return frame_ptr<u8>(frame) + LIGHT_OFFSET;
+#endif
+}
 
 void present_layout(u8 AUX *video);
 

@@ -3,6 +3,11 @@
 #include "render/draw.h"
 #include "render/present.h"
 
+#ifdef RC_NO_EFFECTS
+const Routines CPP_ROUTINES = {
+    gen_view, fill_floor_ceiling, blit, present_view, {walls_textured, walls_textured, walls_textured, walls_textured}};
+#else
 const Routines CPP_ROUTINES = {
     gen_view, fill_floor_ceiling, blit, present_view, {walls_textured, walls_textured_lit, walls_flat, walls_flat_lit}};
+#endif
 const Routines *active_routines = &FAST_ROUTINES;

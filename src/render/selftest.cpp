@@ -57,12 +57,22 @@ void view_case(Engine *e, const Routines &ref, const Routines &test, i32 x, i32 
         mismatch(r, line.str(" farthest ref ").num(ref_view.farthest).str(" test ").num(test_view.farthest));
 }
 
-// Bytes of rows x width at a (stride sa) and b (stride sb) that differ.
-u32 differ(const u8 FRAME *a, i32 sa, const u8 AUX *b, i32 sb, i32 width, i32 rows)
+// In the benchmark builds the face's rectangle lies over the view (320x160)
+// and present_frame blits it after the view: (x, y) of the view under it.
+constexpr bool FACE_OVER_VIEW = FACE_X < VIEW_X + VIEW_W && FACE_Y < VIEW_Y + VIEW_H;
+bool under_face(i32 x, i32 y)
+{
+    return FACE_OVER_VIEW && x >= FACE_X - VIEW_X && x < FACE_X - VIEW_X + FACE_W && y >= FACE_Y - VIEW_Y &&
+        y < FACE_Y - VIEW_Y + FACE_H;
+}
+
+// Bytes of rows x width at a (stride sa) and b (stride sb) that differ;
+// with `face`, not those under_face.
+u32 differ(const u8 FRAME *a, i32 sa, const u8 AUX *b, i32 sb, i32 width, i32 rows, bool face = false)
 {
     u32 n = 0;
     for (i32 y = 0; y < rows; ++y)
-        for (i32 x = 0; x < width; ++x) n += a[y * sa + x] != b[y * sb + x];
+        for (i32 x = 0; x < width; ++x) n += a[y * sa + x] != b[y * sb + x] && !(face && under_face(x, y));
     return n;
 }
 
@@ -114,12 +124,12 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     render_frame(e);
     plat::bind_aux(video);
     frame_check(r, e->pov, "view", same_view(ref_view, e->view) ? 0 : sizeof(View));
-    frame_check(r, e->pov, "draw", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
+    frame_check(r, e->pov, "draw", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H, has_face));
     spoil(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H);
     if (has_face) spoil(face, FACE_W, face_view, SCREEN_W, FACE_W, FACE_H);
     e->face_drawn = 0;
     present_frame(e);
-    frame_check(r, e->pov, "blit", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
+    frame_check(r, e->pov, "blit", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H, has_face));
     if (has_face) frame_check(r, e->pov, "face blit", differ(face, FACE_W, face_view, SCREEN_W, FACE_W, FACE_H));
     ++r->frames;
 }

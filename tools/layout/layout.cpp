@@ -143,6 +143,9 @@ int main(int argc, char **argv)
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The lit drawer's column buffer (FRAME); a view too big to leave room
     // for it (320x160) refuses lit scenes at load, so only 16 bits are kept.
+    constant("LIGHT_OFFSET", (u16)LIGHT_OFFSET, "the colormap's offset in FRAME, a multiple of 256 (lit scenes only)");
+    check.replace(check.rfind("static_assert(LIGHT_OFFSET"), 26, "static_assert((u16)LIGHT_OFFSET");
+    constant("LIGHT_IN_DGROUP", LIGHT_IN_DGROUP, "1: the colormap is light_dgroup in DGROUP (effects.h)");
     constant("LIGHT_BUFFER", (u16)LIGHT_BUFFER, "offset in FRAME, 16 bits (lit scenes only)");
     check.replace(check.rfind("static_assert(LIGHT_BUFFER"), 26, "static_assert((u16)LIGHT_BUFFER");
     line("");
