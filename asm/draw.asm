@@ -167,14 +167,14 @@ IFNDEF RC_NO_EFFECTS
 ; walls_textured_lit (src/render/draw.cpp) for the plan's shift and
 ; side_mask, one loop each so that no column tests them: each slice through
 ; its colormap row (distance >> LIGHT_SHIFT) + side, or side alone, of the
-; colormap LIGHT_MAP.  That is a multiple of 256, so the row
-; is all in BH: with LIGHT_SHIFT = 7, d * 2 has d >> 7 in its high byte.
-; The lit compiled scalers (asm_lit_scalers, src/dos/scale.cpp) look the row
-; up once per texel load, i.e. only where the texel changes: `mov
-; al,[fs:si+t]` `xlatb` then the stores `mov [di+d],al`, with DS = FRAME and
-; ds:bx = the row (`ss xlatb` if the colormap is in DGROUP).  So the loop runs with DS = FRAME and reaches its own
-; data through SS (= DGROUP): BP is the slice pointer.  A style's texture
-; comes from style_base, filled per frame: one add a column.
+; colormap LIGHT_MAP.  That is a multiple of 256, so the row is all in BH:
+; with LIGHT_SHIFT = 7, d * 2 has d >> 7 in its high byte.  The lit compiled
+; scalers (asm_lit_scalers, src/dos/scale.cpp) look the row up once per
+; texel load, i.e. only where the texel changes: `mov al,[fs:si+t]` `xlatb`
+; (`ss xlatb` with the colormap in DGROUP) then the stores `mov [di+d],al`,
+; with DS = FRAME and bx = the row.  So the loop runs with DS = FRAME and
+; reaches its own data through SS (= DGROUP): BP is the slice pointer.  A
+; style's texture comes from style_base, filled per frame: one add a column.
 %macro LIT_WALLS 2                      ; %1 = 1: shading or fog, %2 = 1: sidelight
         mov     bp,[v]                  ; bp = &v->slice[0]
         movzx   edx,[word height]       ; edx = height (the table)
@@ -194,7 +194,7 @@ IFNDEF RC_NO_EFFECTS
         jz      %%void
         movzx   si,[byte bp+Slice.texcol] ; si = textures + (style-1) * 4096 + texcol * 64
         shl     si,6
-        add     si,[ss:ebx*2+style_base]
+        add     si,[ss:ebx*2+style_base] ;   + style_base[style]
         movzx   eax,[word bp+Slice.distance] ; eax = s.distance
 IF %1
         lea     bx,[eax*2+LIGHT_MAP]    ; bh = cmap / 256 + (d >> 7): row d >> LIGHT_SHIFT
@@ -236,7 +236,7 @@ ENDP    fill_style_base
 PROC    lit_void_slice NEAR
         push    bp                      ; void_slice with bp = rows * 4
         movzx   eax,[word bp+Slice.distance] ; bp = height[s.distance] * 4
-        mov     bp,[ss:edx+eax*2]
+        mov     bp,[ss:edx+eax*2]       ;   (ss: ds may be FRAME)
         shl     bp,2
         call    void_slice              ; the rows, colour 0
         pop     bp
