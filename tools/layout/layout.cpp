@@ -141,8 +141,8 @@ int main(int argc, char **argv)
     line("; render/map.h, render/draw.h, render/present.h");
     constant("EDGE", EDGE, "the map border's face");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
-    // The lit drawer's column buffer (FRAME); a view too big to leave room
-    // for it (320x160) refuses lit scenes at load, so only 16 bits are kept.
+    // The colormap and the lit drawer's column buffer (FRAME, 16 bits); with
+    // LIGHT_IN_DGROUP (320x160) the colormap is light_dgroup instead.
     constant("LIGHT_OFFSET", (u16)LIGHT_OFFSET, "the colormap's offset in FRAME, a multiple of 256 (lit scenes only)");
     check.replace(check.rfind("static_assert(LIGHT_OFFSET"), 26, "static_assert((u16)LIGHT_OFFSET");
     constant("LIGHT_IN_DGROUP", LIGHT_IN_DGROUP, "1: the colormap is light_dgroup in DGROUP (effects.h)");
