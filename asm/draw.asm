@@ -4,7 +4,7 @@
         INCLUDE "tasm.inc"
         IDEAL
         P386
-        INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX TEXTURE_BYTES MAX_HEIGHT LIGHT_BUFFER, Slice View
+        INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX TEXTURE_BYTES MAX_HEIGHT LIGHT_BUFFER LIGHT_LEVELS, Slice View
 
         PUBLIC  asm_draw_walls, asm_fill_floor_ceiling, asm_scalers
         PUBLIC  asm_clipped, asm_clipped_seg, asm_lit_scalers, asm_lit_clipped, asm_lit_clipped_seg
@@ -96,7 +96,7 @@ ENDP    clip_slice
 
 ; A slice taller than the view (rows = bp / 4 > VIEW_H) whose height has
 ; no compiled scaler, as draw_column + draw_slice draw it: step = (TEX <<
-; 16) / rows (= scale[d], which src/dos/scale.cpp checks), top = (VIEW_H -
+; 16) / rows (= scale[rows], which src/dos/scale.cpp checks), top = (VIEW_H -
 ; rows) >> 1 < 0, texel offset -top * step, VIEW_H rows.  fs:si = texture
 ; column, gs:di = screen + i.  Changes eax only.
 ;
@@ -146,7 +146,7 @@ ENDP    clipped
 ;     const u8 AUX *textures, u8 FRAME *screen, const u8 FRAME *cmap,
 ;     u32 shift, u32 side_mask)
 ; walls_textured_lit (src/render/draw.cpp): each slice through its colormap
-; row (distance >> shift) + (side & side_mask).  The lit compiled scalers
+; row min(distance >> shift, LIGHT_LEVELS) + (side & side_mask).  The lit compiled scalers
 ; (asm_lit_scalers, src/dos/scale.cpp) look the row up once per texel load,
 ; i.e. only where the texel changes: `mov al,[fs:si+t]` `xlatb` then the
 ; stores `mov [di+d],al`, with DS = FRAME and ds:bx = the row.  So the loop
@@ -181,8 +181,12 @@ PROC    asm_walls_lit v:word, height:word, textures:word, screen:word, cmap:word
         shl     si,6
         add     si,ax                   ; si = textures + (style-1) * 4096 + texcol * 64
         add     si,[ss:texture_base]
-        mov     bx,[bp+Slice.distance]  ; bl = s.distance >> shift (bh = 0)
+        mov     bx,[bp+Slice.distance]  ; bx = level = s.distance >> shift
         shr     bx,cl
+        cmp     bx,LIGHT_LEVELS         ; if (level > LIGHT_LEVELS) level = LIGHT_LEVELS
+        jbe     short @@level           ;   (distances from 2048 on share the darkest)
+        mov     bx,LIGHT_LEVELS
+@@level:                                ; bl = level (bh = 0)
         mov     al,[bp+Slice.side]      ;    + (s.side & side_mask): the row
         and     al,ch
         add     bl,al
@@ -315,8 +319,12 @@ ENDIF
         mov     al,[si]
         xchg    dx,si
 IF %1
-        mov     dx,[bx+Slice.distance]  ; dl = (s.distance >> shift)
+        mov     dx,[bx+Slice.distance]  ; dx = level = s.distance >> shift
         shr     dx,cl
+        cmp     dx,LIGHT_LEVELS         ; if (level > LIGHT_LEVELS) level = LIGHT_LEVELS
+        jbe     short %%level
+        mov     dx,LIGHT_LEVELS
+%%level:                                ; dl = level
         mov     ah,[bx+Slice.side]      ;      + (s.side & side_mask): the row
         and     ah,ch
         add     dl,ah

@@ -29,5 +29,8 @@ constexpr int DEG = ANGLES / 360; // 4 units a degree
 constexpr int ANGLE_90 = ANGLES / 4, ANGLE_180 = ANGLES / 2, ANGLE_270 = 3 * ANGLES / 4;
 constexpr int HALF_FOV = VIEW_W / 2; // column i: pov - 30 deg + i/4 (240 columns)
 
-constexpr int MIN_DISTANCE = 10, MAX_DISTANCE = 2048;
+// Corrected distances are MIN_DISTANCE..MAX_DISTANCE-1: the map's diagonal
+// (5793) is below the top, so no wall inside the map is clamped far away.
+constexpr int MIN_DISTANCE = 10, MAX_DISTANCE = 6144;
+static_assert(2LL * WORLD * WORLD < (MAX_DISTANCE - 1LL) * (MAX_DISTANCE - 1), "the map's diagonal is in range");
 constexpr int MAX_HEIGHT = 1024;

@@ -169,13 +169,14 @@ void build_clipped(Set *k, const HeightTables *h)
     plat::bind_aux(caller);
 }
 
-// The scalers and `clipped` assume scale[d] = (TEX << 16) / height[d].
+// The scalers and `clipped` assume heights 0..MAX_HEIGHT and scale[rows] =
+// (TEX << 16) / rows.
 bool steps_as_assumed(const HeightTables *h)
 {
-    for (i32 d = 0; d <= MAX_DISTANCE; ++d) {
-        i32 rows = h->height[d];
-        if (rows < 0 || rows > MAX_HEIGHT || h->scale[d] != (rows ? (TEX << 16) / rows : 0)) return false;
-    }
+    for (i32 d = 0; d <= MAX_DISTANCE; ++d)
+        if (h->height[d] < 0 || h->height[d] > MAX_HEIGHT) return false;
+    for (i32 rows = 0; rows <= MAX_HEIGHT; ++rows)
+        if (h->scale[rows] != (rows ? (TEX << 16) / rows : 0)) return false;
     return true;
 }
 

@@ -53,7 +53,7 @@ void fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 fl
 static void draw_column(const Slice &c, int i, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen)
 {
     i32 rows = h->height[c.distance];
-    fix16_16 step = h->scale[c.distance];
+    fix16_16 step = h->scale[rows];
     i32 top = (VIEW_H - rows) >> 1; // < 0: clipped
     fix16_16 offset = 0;
     if (top < 0) {
@@ -89,16 +89,18 @@ static i32 visible(const Slice &c, const HeightTables *h, i32 *top)
     return VIEW_H;
 }
 
+// Distances from LIGHT_LEVELS * 128 on (shading) share the darkest level.
 static const u8 FRAME *light_row(const Slice &c, const WallPaint *p)
 {
-    return p->cmap + (((u32)c.distance >> p->shift) + (c.side & p->side_mask)) * 256;
+    u32 level = (u32)c.distance >> p->shift;
+    return p->cmap + ((level < LIGHT_LEVELS ? level : LIGHT_LEVELS) + (c.side & p->side_mask)) * 256;
 }
 
 void walls_textured_lit(const View *v, const HeightTables *h, const WallPaint *p)
 {
     for (int i = 0; i < VIEW_W; ++i) {
         const Slice &c = v->slice[i];
-        fix16_16 step = h->scale[c.distance];
+        fix16_16 step = h->scale[h->height[c.distance]];
         i32 top = (VIEW_H - h->height[c.distance]) >> 1;
         fix16_16 offset = top < 0 ? -top * step : 0;
         i32 rows = visible(c, h, &top);

@@ -26,7 +26,8 @@ void draw_walls(const View *v, const HeightTables *h, const u8 AUX *textures, u8
 //   walls_textured_lit  each texel through the slice's colormap row
 //   walls_flat          the style's flat colour, void 0
 //   walls_flat_lit      the flat colour through the slice's colormap row
-// A lit slice uses row (distance >> p->shift) + (side & p->side_mask).
+// A lit slice uses row min(distance >> p->shift, LIGHT_LEVELS) + (side &
+// p->side_mask).
 void walls_textured(const View *v, const HeightTables *h, const WallPaint *p);
 void walls_textured_lit(const View *v, const HeightTables *h, const WallPaint *p);
 void walls_flat(const View *v, const HeightTables *h, const WallPaint *p);

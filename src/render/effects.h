@@ -15,20 +15,19 @@ constexpr int WALL_KINDS = 4;
 // (present.h: LIGHT_OFFSET), followed by a TEX-byte buffer the asm lit
 // drawer translates one texture column into for a clipped height that has
 // no lit compiled scaler (asm/draw.asm lit_clip_slice; docs/effects.md).  A slice of distance d on
-// side s (Slice::side) uses row (d >> shift) + (s & side_mask):
-//   shading:   shift = LIGHT_SHIFT (one level every 128 units, 0..15)
-//   no shading: shift = 12 (d <= 2048: always 0)
+// side s (Slice::side) uses row min(d >> shift, LIGHT_LEVELS) + (s & side_mask):
+//   shading:   shift = LIGHT_SHIFT (one level every 128 units, 0..15; 16 from
+//              2048 units on)
+//   no shading: shift = 13 (d < MAX_DISTANCE: always 0)
 //   sidelight: side_mask = 1 (Y walls one level darker), otherwise 0.
 // Rows 16 and 17 (as dark as 16: black, or all fog) serve a Y wall at level
-// 15 and the height tables' last distance, MAX_DISTANCE (/SELFTEST draws it).
-constexpr int LIGHT_LEVELS = 16; // levels from a cast distance (< MAX_DISTANCE): 0..15
+// 15 and the distances from 2048 on (/SELFTEST draws them).
+constexpr int LIGHT_LEVELS = 16; // levels 0..15 from distances 0..2047; farther: 16
 constexpr u8 LIGHT_SHIFT = 7;
-constexpr u8 NO_LIGHT_SHIFT = 12;
-constexpr int LIGHT_ROWS = (MAX_DISTANCE >> LIGHT_SHIFT) + 2;
+constexpr u8 NO_LIGHT_SHIFT = 13;
+constexpr int LIGHT_ROWS = LIGHT_LEVELS + 2;
 constexpr u32 LIGHT_BYTES = LIGHT_ROWS * 256;
-static_assert((MAX_DISTANCE - 1) >> LIGHT_SHIFT == LIGHT_LEVELS - 1 && MAX_DISTANCE >> NO_LIGHT_SHIFT == 0 &&
-                  LIGHT_ROWS == 18,
-              "light levels");
+static_assert((MAX_DISTANCE - 1) >> NO_LIGHT_SHIFT == 0 && LIGHT_ROWS == 18, "light levels");
 
 // What the wall drawers need besides the View and the height tables.
 struct WallPaint {

@@ -130,21 +130,24 @@ void pattern(u8 FRAME *screen)
     for (u32 i = 0; i < SCREEN_BYTES; ++i) screen[i] = (u8)(i * 7 + (i >> 8));
 }
 
+// The near walls cases run through every distance below the light's
+// farthest level (2048: every slice height from 4 rows up at the default
+// scale, clipped ones included); one more spreads its columns over the rest
+// of the range, up to MAX_DISTANCE (the far heights, the darkest level).
+constexpr int NEAR_WALLS = ((LIGHT_LEVELS << LIGHT_SHIFT) + VIEW_W - 1) / VIEW_W;
+
 // draw_walls alone over a synthetic View whose columns run through
-// distances k * VIEW_W .. k * VIEW_W + 239 (so k = 0..8 draw every slice
-// height the table holds, clipped ones included), every style (0: void)
-// and many texture columns; ref's ScreenBuffer is kept in video memory.
+// distances k * VIEW_W .. k * VIEW_W + VIEW_W - 1 (k < NEAR_WALLS) or the
+// far ones (k = NEAR_WALLS), every style (0: void) and many texture
+// columns; ref's ScreenBuffer is kept in video memory.
 void walls_case(Engine *e, const Routines &ref, const Routines &test, int k, SelftestResult *r)
 {
     if (r->poll) r->poll();
+    constexpr i32 FAR = NEAR_WALLS * VIEW_W;
     for (int i = 0; i < VIEW_W; ++i) {
-        i32 d = k * VIEW_W + i;
-        e->view.slice[i] = Slice{(u8)((i + k) % (STYLES + 1)),
-                                 (u8)((i * 7 + k) % TEX),
-                                 (u16)(d > MAX_DISTANCE ? MAX_DISTANCE : d),
-                                 (i16)i,
-                                 (u8)(i / 3 % 2),
-                                 0};
+        i32 d = k < NEAR_WALLS ? k * VIEW_W + i : FAR + i * (MAX_DISTANCE - FAR) / (VIEW_W - 1);
+        e->view.slice[i] =
+            Slice{(u8)((i + k) % (STYLES + 1)), (u8)((i * 7 + k) % TEX), (u16)d, (i16)i, (u8)(i / 3 % 2), 0};
     }
     Far video = plat::video_mem();
     u8 FRAME *screen = frame_ptr<u8>(e->frame);
@@ -206,14 +209,15 @@ void frames_under(Engine *e, const Routines &ref, const Routines &test, int coun
     }
 }
 
-// The 27 draw_walls frames under the current plan's wall drawer.
+// The 3 x (NEAR_WALLS + 1) draw_walls frames under the current plan's wall
+// drawer (30 at 240x120).
 void walls_under(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
 {
     i32 scale = e->heights.height_scale;
     const i32 scales[] = {scale, HEIGHT_SCALE_MAX, HEIGHT_SCALE_MIN};
     for (i32 s : scales) {
         build_heights(&e->heights, s);
-        for (int k = 0; k * VIEW_W <= MAX_DISTANCE; ++k) walls_case(e, ref, test, k, r);
+        for (int k = 0; k <= NEAR_WALLS; ++k) walls_case(e, ref, test, k, r);
     }
     build_heights(&e->heights, scale);
 }

@@ -193,8 +193,8 @@ void build_heights(HeightTables *h, i32 height_scale)
     h->height_scale = height_scale;
     for (i32 d = 0; d <= MAX_DISTANCE; ++d) {
         i32 rows = height_scale / (d < MIN_DISTANCE ? MIN_DISTANCE : d);
-        if (rows > MAX_HEIGHT) rows = MAX_HEIGHT;
-        h->height[d] = (i16)rows;
-        h->scale[d] = rows ? (TEX << 16) / rows : 0; // floor: texel < 64 always
+        h->height[d] = (i16)(rows > MAX_HEIGHT ? MAX_HEIGHT : rows);
     }
+    for (i32 rows = 0; rows <= MAX_HEIGHT; ++rows)
+        h->scale[rows] = rows ? (TEX << 16) / rows : 0; // floor: texel < 64 always
 }

@@ -22,12 +22,14 @@ struct TrigTables {
 };
 static_assert(sizeof(TrigTables) <= 0x10000, "trig tables must fit one segment");
 
-// Distance tables (DGROUP), index = perpendicular distance 0..MAX_DISTANCE
-// in world units: 2049 heights of 2 bytes and 2049 scales of 4 (12 KB).
+// Height tables (DGROUP): the slice height of each perpendicular distance
+// 0..MAX_DISTANCE in world units (6145 of 2 bytes), and the texture step of
+// each height 0..MAX_HEIGHT (1025 of 4 bytes), which depends on the height
+// alone: 16 KB.
 struct HeightTables {
-    i32 height_scale;                 // wall height at distance 1 (seed: 10000)
-    i16 height[MAX_DISTANCE + 1];     // slice height in rows, <= MAX_HEIGHT
-    fix16_16 scale[MAX_DISTANCE + 1]; // texel rows per screen row: 64/height
+    i32 height_scale;               // wall height at distance 1 (seed: 10000)
+    i16 height[MAX_DISTANCE + 1];   // index distance: slice height in rows, <= MAX_HEIGHT
+    fix16_16 scale[MAX_HEIGHT + 1]; // index height: texel rows per screen row, 64/height
 };
 
 constexpr i32 HEIGHT_SCALE_DEFAULT = 10000, HEIGHT_SCALE_STEP = 1000;

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <set>
 #include "accuracy.h"
 #include "hard_cases.h"
 
@@ -130,6 +131,59 @@ TEST(Scenes, EveryShippedMapIsCovered)
     }
     closedir(d);
     EXPECT_GE(scenes, 3);
+}
+
+// No far clamp inside the map: every column of every suite POV that hits a
+// wall keeps its own distance (the raw one, only raised to MIN_DISTANCE),
+// which the suite above holds to the exact hit; in every variant.  Before
+// MAX_DISTANCE covered the map's diagonal, every column past 2047 units
+// (counted here on DEMO and HARD, so the suite really goes that far) was
+// cut to 2047.
+TEST(Scenes, NoDistanceInsideTheMapIsClamped)
+{
+    for (const char *map : MAPS) {
+        const World &w = scene(map);
+        for (Precision p : {Precision::SEED, Precision::FINE, Precision::DDA, Precision::FLOAT}) {
+            long far = 0, bad = 0;
+            for (const SceneCase &c : scene_cases(w)) {
+                View v;
+                i32 raw[VIEW_W];
+                run(p, w, c.x, c.y, c.angle, &v, raw);
+                for (int i = 0; i < VIEW_W; ++i) {
+                    const Slice &s = v.slice[i];
+                    if (!s.style) continue;
+                    far += raw[i] >= 2048;
+                    if (s.distance != std::max<i32>(raw[i], MIN_DISTANCE) && bad++ < 5)
+                        ADD_FAILURE() << PRECISION_NAMES[(int)p] << " " << map << " /POV:" << c.x << "," << c.y << ","
+                                      << c.angle / 4.0 << " col " << i << ": distance " << s.distance << ", raw "
+                                      << raw[i];
+                }
+            }
+            EXPECT_EQ(bad, 0) << PRECISION_NAMES[(int)p] << " " << map;
+            if (std::string(map) != "FIG1.SCN") // one small room: nothing that far
+                EXPECT_GE(far, 1000) << PRECISION_NAMES[(int)p] << " " << map;
+        }
+    }
+}
+
+// DEMO.SCN's start looks down the 60-cell north corridor: its seven centre
+// columns, whose walls are 2444..3744 units away, each get the exact
+// distance and no longer one shared height (they were all 2047, 4 rows).
+TEST(Scenes, TheStartCorridorsFarEndKeepsItsDistances)
+{
+    const World &w = scene("DEMO.SCN");
+    HeightTables h;
+    build_heights(&h, HEIGHT_SCALE_DEFAULT);
+    View v;
+    gen_view(w.walls.get(), w.trig.get(), 224, 288, 0, &v);
+    std::set<int> heights;
+    for (int i = 117; i <= 123; ++i) {
+        double th = intended(Precision::SEED, w, 0, i), perp = exact(w, 224, 288, th).length * std::cos(th);
+        EXPECT_GT(perp, 2048) << i;
+        EXPECT_NEAR(v.slice[i].distance, perp, std::max(1.5, 0.01 * perp)) << i;
+        heights.insert(h.height[v.slice[i].distance]);
+    }
+    EXPECT_GE(heights.size(), 2u); // 4 rows at 2444, 2 at 3667 and 3744
 }
 
 // The seed's exact diagonals from open corners: the rays that leaked through

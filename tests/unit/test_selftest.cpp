@@ -78,12 +78,12 @@ TEST(Selftest, FullRunFindsOnlyThePlantedError)
     selftest_rays(l.e.get(), CPP_ROUTINES, bad, &r);
     selftest_frames(l.e.get(), CPP_ROUTINES, bad, 50, &r);
     EXPECT_GE(r.rays, 10000u);
-    // the scene's set: 50 + 3 x 9 draw_walls frames; six more sets of 8
-    // frames, three of them with a new wall drawer (27 each)
-    EXPECT_EQ(r.frames, 77u + 6 * 8 + 3 * 27);
+    // the scene's set: 50 + 3 x 10 draw_walls frames; six more sets of 8
+    // frames, three of them with a new wall drawer (30 each)
+    EXPECT_EQ(r.frames, 80u + 6 * 8 + 3 * 30);
     EXPECT_EQ(r.mismatches, 2u); // y = 128 + 1 and 320 + 1, as in CatchesAWrongGenView
     EXPECT_NE(std::string(r.first.c_str()).find("column 77 "), std::string::npos) << r.first.c_str();
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 206 frames, 2 mismatches\n");
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 218 frames, 2 mismatches\n");
     EXPECT_EQ(l.e->plan.walls, WallKind::TEXTURED); // the scene's plan again
 }
 
@@ -92,7 +92,7 @@ TEST(Selftest, WithoutTheColormapOnlyUnlitSets)
     Loaded l;
     SelftestResult r;
     selftest_frames(l.e.get(), CPP_ROUTINES, CPP_ROUTINES, 12, &r);
-    EXPECT_EQ(r.frames, 12u + 27 + 2 + 27); // the default, then flat
+    EXPECT_EQ(r.frames, 12u + 30 + 2 + 30); // the default, then flat
     EXPECT_EQ(r.mismatches, 0u);
 }
 
@@ -174,7 +174,7 @@ TEST(Selftest, WallsFramesCatchAWrongSlice)
     bad.wall(WallKind::TEXTURED) = bad_draw_walls;
     SelftestResult r;
     selftest_frames(l.e.get(), CPP_ROUTINES, bad, 0, &r);
-    EXPECT_EQ(r.frames, 27u + 27); // the scene's drawer, then flat's
+    EXPECT_EQ(r.frames, 30u + 30); // the scene's drawer, then flat's
     EXPECT_GT(r.mismatches, 0u);
     EXPECT_NE(std::string(r.first.c_str()).find(": walls 1 kind 0 scale 10000, 1 bytes differ"), std::string::npos)
         << r.first.c_str();

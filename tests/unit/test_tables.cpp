@@ -55,13 +55,12 @@ TEST(Heights, HeightIsScaleOverDistanceAndScaleNeverOverrunsATexture)
     HeightTables h;
     for (int hs : {HEIGHT_SCALE_MIN, HEIGHT_SCALE_DEFAULT, HEIGHT_SCALE_MAX}) {
         build_heights(&h, hs);
-        for (int d = MIN_DISTANCE; d <= MAX_DISTANCE; ++d) {
-            int rows = std::min(hs / d, MAX_HEIGHT);
-            ASSERT_EQ(h.height[d], rows) << d;
-            if (!rows) continue;
-            ASSERT_LT((int64_t)h.scale[d] * (rows - 1), 64 << 16) << d; // last texel < 64
-            ASSERT_NEAR(h.scale[d], 64.0 * 65536 / rows, 1.0) << d;
+        for (int d = MIN_DISTANCE; d <= MAX_DISTANCE; ++d) ASSERT_EQ(h.height[d], std::min(hs / d, MAX_HEIGHT)) << d;
+        for (int rows = 1; rows <= MAX_HEIGHT; ++rows) {
+            ASSERT_LT((int64_t)h.scale[rows] * (rows - 1), 64 << 16) << rows; // last texel < 64
+            ASSERT_NEAR(h.scale[rows], 64.0 * 65536 / rows, 1.0) << rows;
         }
+        EXPECT_EQ(h.scale[0], 0);
     }
 }
 

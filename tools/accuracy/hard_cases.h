@@ -68,7 +68,7 @@ inline std::vector<HardCase> hard_cases()
         add(0, 140, 1983, d, "grazing the corridor's south face (1 unit off)");
         add(0, 3900, 1920, ANGLE_180 + d, "grazing back along the north face");
     }
-    // the 60-cell corridor, end to end (beyond MAX_DISTANCE)
+    // the 60-cell corridor, end to end (3840 units: no column clamped)
     for (int d = -4; d <= 4; ++d)
         add(0, 130, 1952, d, "60-cell corridor east"), add(0, 3960, 1952, ANGLE_180 + d, "60-cell corridor west");
     // through the corner where two cubes touch diagonally (704, 704)

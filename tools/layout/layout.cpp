@@ -138,12 +138,13 @@ int main(int argc, char **argv)
     constant("MIN_DISTANCE", MIN_DISTANCE, "corrected distances are MIN_DISTANCE..");
     constant("MAX_DISTANCE", MAX_DISTANCE, "  ..MAX_DISTANCE-1");
     constant("MAX_HEIGHT", MAX_HEIGHT, "the tallest slice, rows");
-    line("; render/map.h, render/draw.h, render/present.h");
+    line("; render/map.h, render/draw.h, render/present.h, render/effects.h");
     constant("EDGE", EDGE, "the map border's face");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The lit drawer's column buffer (FRAME); a view too big to leave room
     // for it (320x160) refuses lit scenes at load, so only 16 bits are kept.
     constant("LIGHT_BUFFER", (u16)LIGHT_BUFFER, "offset in FRAME, 16 bits (lit scenes only)");
+    constant("LIGHT_LEVELS", LIGHT_LEVELS, "a lit slice's level: min(d >> shift, LIGHT_LEVELS)");
     check.replace(check.rfind("static_assert(LIGHT_BUFFER"), 26, "static_assert((u16)LIGHT_BUFFER");
     line("");
     {
