@@ -104,9 +104,10 @@ if(NODE_EXECUTABLE)
     add_test(NAME emu_${name} COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/${name}.js ${EMU_EXE} ${EMU_DATA})
     set_tests_properties(emu_${name} PROPERTIES TIMEOUT ${timeout} LABELS emu)
   endforeach()
-  # Hard-case POVs (docs/accuracy.md): RAYCASTR.EXE /VIEW, /P:SEED and default, = raycastr-host's.
+  # A sample of the hard-case suite (docs/accuracy.md; `accuracy --list`):
+  # RAYCASTR.EXE /VIEW, asm and /C, = raycastr-host's.
   add_test(NAME emu_hardcases COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/hardcases.js
-      ${EMU_EXE} ${EMU_DATA} $<TARGET_FILE:raycastr-host>)
+      ${EMU_EXE} ${EMU_DATA} $<TARGET_FILE:raycastr-host> $<TARGET_FILE:accuracy>)
   set_tests_properties(emu_hardcases PROPERTIES TIMEOUT 120 LABELS emu)
   add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)

@@ -1,7 +1,10 @@
-// hardcases.js -- DOSBox-X: the hard-case POVs of docs/accuracy.md on the
-// shipped scenes, cast by RAYCASTR.EXE with /P:seed and with the default
-// (the asm GenView), must give the /VIEW raycastr-host gives, byte for byte.
-//   node hardcases.js RAYCASTR.EXE DATA_DIR RAYCASTR-HOST
+// hardcases.js -- DOSBox-X: a sample of the hard-case suite (docs/accuracy.md:
+// the scene suite of tests/unit/test_scenes.cpp), drawn by the accuracy tool
+// from the same generator (tools/accuracy/hard_cases.h: scene_sample, 40 POVs
+// over FIG1, DEMO and HARD and every kind), cast by RAYCASTR.EXE with the asm
+// GenView (the default) and with the C++ one (/C): each /VIEW must be the one
+// raycastr-host writes, byte for byte.
+//   node hardcases.js RAYCASTR.EXE DATA_DIR RAYCASTR-HOST ACCURACY
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -11,38 +14,37 @@ const path = require("path");
 const { execFileSync } = require("child_process");
 const { harness } = require("./common");
 
-const [exe, data, host] = process.argv.slice(2);
-// axial and diagonal rays on boundaries and corners, the 60-cell corridor
-// (beyond MAX_DISTANCE), one table step off axis, a POV on a face line
-const CASES = [
-  ["DEMO.SCN", "224,288,0"], ["DEMO.SCN", "224,288,0.25"], ["DEMO.SCN", "256,288,90"],
-  ["DEMO.SCN", "256,256,45"], ["DEMO.SCN", "256,256,315"], ["DEMO.SCN", "3330,2990,180"],
-  ["HARD.SCN", "64,64,45"], ["HARD.SCN", "2048,2048,135"], ["FIG1.SCN", "192,192,270"],
-];
+const [exe, data, host, accuracy] = process.argv.slice(2);
+const SAMPLE = 40;
+const KINDS = 5; // corner x diagonal, boundary x axis, near-axial, grazing, near face
+
+// "MAP x y angle kind" lines, angle in 1/4 degrees.
+function sample() {
+  return execFileSync(accuracy, ["--list", data, String(SAMPLE)], { encoding: "utf8" }).trim().split("\n")
+    .map((l) => { const [scene, x, y, a, ...kind] = l.split(" "); return { scene, pov: `${x},${y},${+a / 4}`, kind: kind.join(" ") }; });
+}
 
 test("hardcases", async (t) => {
+  const cases = sample();
+  assert.equal(cases.length, SAMPLE, "the accuracy tool lists the whole sample");
+  assert.equal(new Set(cases.map((c) => c.scene)).size, 3, "every shipped map");
+  assert.equal(new Set(cases.map((c) => c.kind)).size, KINDS, "every kind");
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "hardcases-"));
   const runs = [];
-  CASES.forEach(([scene, pov], n) => {
-    for (const p of ["", "/P:SEED"]) runs.push({ scene, pov, p, file: `V${runs.length}.TXT` });
+  cases.forEach((c, n) => { // the host's one cast (C++) is what both DOS paths must give
+    const out = path.join(tmp, `H${n}.TXT`);
+    execFileSync(host, [`data/${c.scene}`, `/POV:${c.pov}`, `/VIEW:${out}`], { cwd: path.dirname(data) });
+    const expected = fs.readFileSync(out);
+    for (const p of ["", "/C"]) runs.push({ ...c, p, expected, file: `V${runs.length}.TXT` });
   });
-  const expected = {};
-  for (const r of runs) {
-    const out = path.join(tmp, r.file);
-    try {
-      execFileSync(host, [`data/${r.scene}`, `/POV:${r.pov}`, ...(r.p ? [r.p] : []), `/VIEW:${out}`], { cwd: path.dirname(data) });
-      expected[r.file] = fs.readFileSync(out);
-    } catch (e) { expected[r.file] = null; }
-  }
-  const [first, ...rest] = runs.filter((r) => expected[r.file]);
   const cmd = (r) => `RAYCASTR.EXE DATA\\${r.scene} /POV:${r.pov} ${r.p} /VIEW:${r.file}`;
-  const res = await harness.run({ exe, data, cycles: "fixed 50000", timeoutMs: 120000,
+  const [first, ...rest] = runs;
+  const res = await harness.run({ exe, data, cycles: "fixed 50000", timeoutMs: 100000,
     args: `DATA\\${first.scene} /POV:${first.pov} ${first.p} /VIEW:${first.file}`,
-    then: rest.map(cmd), readFiles: [first, ...rest].map((r) => r.file) });
+    then: rest.map(cmd), readFiles: runs.map((r) => r.file) });
   for (const r of runs)
-    await t.test(`${r.scene} /POV:${r.pov} ${r.p || "(default)"}`, () => {
-      assert.ok(expected[r.file], `host refused ${r.scene} /POV:${r.pov}`);
+    await t.test(`${r.scene} /POV:${r.pov} ${r.p || "(asm)"} (${r.kind})`, () => {
       const got = res.files[r.file];
-      assert.ok(got && got.equals(expected[r.file]), `${r.scene} /POV:${r.pov} ${r.p || "(default)"}: /VIEW equals raycastr-host's`);
+      assert.ok(got && got.equals(r.expected), `${r.scene} /POV:${r.pov} ${r.p || "(asm)"}: /VIEW equals raycastr-host's`);
     });
 });

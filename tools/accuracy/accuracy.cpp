@@ -8,6 +8,7 @@
 // whose height is >= 2 pixels from the ideal pinhole camera's.
 //   accuracy DATA_DIR [--frame x,y,deg]
 //   accuracy --suite DATA_DIR   (the scene suite's counts, a markdown table)
+//   accuracy --list DATA_DIR N  (a sample of N suite POVs, one a line)
 #include <cstdio>
 #include <cstdlib>
 #include <algorithm>
@@ -105,9 +106,24 @@ int suite(const std::string &data)
     return 0;
 }
 
+// --list: scene_sample's POVs, n in all over the three maps, one a line:
+// "MAP x y angle kind" (angle in 1/4 degrees), for tests/emu/hardcases.js.
+int list(const std::string &data, int n)
+{
+    const char *const maps[] = {"FIG1.SCN", "DEMO.SCN", "HARD.SCN"};
+    for (int m = 0; m < 3; ++m) {
+        World w;
+        if (!w.load(data + "/" + maps[m])) return 1;
+        for (const SceneCase &c : scene_sample(w, n * (m + 1) / 3 - n * m / 3))
+            std::printf("%s %d %d %d %s\n", maps[m], c.x, c.y, c.angle, kind_name(c.kind));
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     if (argc >= 3 && std::string(argv[1]) == "--suite") return suite(argv[2]);
+    if (argc >= 4 && std::string(argv[1]) == "--list") return list(argv[2], std::atoi(argv[3]));
     if (argc < 2) {
         std::fprintf(stderr, "usage: accuracy DATA_DIR [--frame x,y,deg]\n");
         return 2;

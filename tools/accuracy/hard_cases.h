@@ -183,4 +183,21 @@ inline std::vector<SceneCase> scene_cases(const World &w)
     return c;
 }
 
+// A deterministic sample of scene_cases(w) for the emulator check
+// (tests/emu/hardcases.js, `accuracy --list`): n POVs spread over the kinds
+// (the first n % KINDS kinds get one more), each kind's picked evenly along
+// its list.
+inline std::vector<SceneCase> scene_sample(const World &w, int n)
+{
+    std::vector<SceneCase> all = scene_cases(w), out;
+    for (int k = 0; k < KINDS; ++k) {
+        std::vector<SceneCase> kind;
+        for (const SceneCase &c : all)
+            if ((int)c.kind == k) kind.push_back(c);
+        size_t want = std::min(kind.size(), (size_t)(n / KINDS + (k < n % KINDS)));
+        for (size_t j = 0; j < want; ++j) out.push_back(kind[(2 * j + 1) * kind.size() / (2 * want)]);
+    }
+    return out;
+}
+
 } // namespace acc
