@@ -157,8 +157,9 @@ void build_clipped(Set *k, const HeightTables *h)
     Far caller{fs_now(), 0};
     plat::bind_aux(k->clipped_segment);
     u32 at = 1; // offset 0: the CB
-    i32 last = -1;
-    for (i32 d = MAX_DISTANCE; d >= 0; --d) { // height[] falls with d: heights rise
+    i32 last = -1, fits = 0;
+    while (fits < MAX_DISTANCE && h->height[fits] > VIEW_H) ++fits; // the clipped ones are nearer
+    for (i32 d = fits; d >= 0; --d) {                               // height[] falls with d: heights rise
         i32 rows = h->height[d];
         if (rows <= VIEW_H || rows == last) continue;
         last = rows;

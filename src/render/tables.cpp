@@ -188,12 +188,18 @@ void build_trig_reference(TrigTables AUX *t)
     }
 }
 
+// height[d] = height_scale / max(d, MIN_DISTANCE), at most MAX_HEIGHT, run
+// by run: the distances of one height `rows` end at height_scale / rows, so
+// two divisions a height (about 200 at 10000) fill all 6145 entries.
 void build_heights(HeightTables *h, i32 height_scale)
 {
     h->height_scale = height_scale;
-    for (i32 d = 0; d <= MAX_DISTANCE; ++d) {
+    for (i32 d = 0; d <= MAX_DISTANCE;) {
         i32 rows = height_scale / (d < MIN_DISTANCE ? MIN_DISTANCE : d);
-        h->height[d] = (i16)(rows > MAX_HEIGHT ? MAX_HEIGHT : rows);
+        i32 last = rows ? height_scale / rows : MAX_DISTANCE; // >= MIN_DISTANCE and d
+        if (last > MAX_DISTANCE) last = MAX_DISTANCE;
+        i16 v = (i16)(rows > MAX_HEIGHT ? MAX_HEIGHT : rows);
+        while (d <= last) h->height[d++] = v;
     }
     for (i32 rows = 0; rows <= MAX_HEIGHT; ++rows)
         h->scale[rows] = rows ? (TEX << 16) / rows : 0; // floor: texel < 64 always

@@ -53,9 +53,10 @@ TEST_F(Trig, ViewCosineCoversTheFieldOfView)
 TEST(Heights, HeightIsScaleOverDistanceAndScaleNeverOverrunsATexture)
 {
     HeightTables h;
-    for (int hs : {HEIGHT_SCALE_MIN, HEIGHT_SCALE_DEFAULT, HEIGHT_SCALE_MAX}) {
+    for (int hs : {HEIGHT_SCALE_MIN, HEIGHT_SCALE_DEFAULT, HEIGHT_SCALE_MAX, 1, 9, 10, 10239, 10241, 65535}) {
         build_heights(&h, hs);
-        for (int d = MIN_DISTANCE; d <= MAX_DISTANCE; ++d) ASSERT_EQ(h.height[d], std::min(hs / d, MAX_HEIGHT)) << d;
+        for (int d = 0; d <= MAX_DISTANCE; ++d)
+            ASSERT_EQ(h.height[d], std::min(hs / std::max(d, MIN_DISTANCE), MAX_HEIGHT)) << hs << " " << d;
         for (int rows = 1; rows <= MAX_HEIGHT; ++rows) {
             ASSERT_LT((int64_t)h.scale[rows] * (rows - 1), 64 << 16) << rows; // last texel < 64
             ASSERT_NEAR(h.scale[rows], 64.0 * 65536 / rows, 1.0) << rows;
