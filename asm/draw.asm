@@ -4,7 +4,7 @@
         INCLUDE "tasm.inc"
         IDEAL
         P386
-        INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX STYLES TEXTURE_BYTES MAX_HEIGHT LIGHT_OFFSET LIGHT_BUFFER, Slice View
+        INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX STYLES TEXTURE_BYTES MAX_HEIGHT LIGHT_OFFSET LIGHT_BUFFER LIGHT_LEVELS, Slice View
 
         PUBLIC  asm_draw_walls, asm_fill_floor_ceiling, asm_scalers
         PUBLIC  asm_clipped, asm_clipped_seg
@@ -113,7 +113,7 @@ ENDP    clip_slice
 
 ; A slice taller than the view (rows = bp / 4 > VIEW_H) whose height has
 ; no compiled scaler, as draw_column + draw_slice draw it: step = (TEX <<
-; 16) / rows (= scale[d], which src/dos/scale.cpp checks), top = (VIEW_H -
+; 16) / rows (= scale[rows], which src/dos/scale.cpp checks), top = (VIEW_H -
 ; rows) >> 1 < 0, texel offset -top * step, VIEW_H rows.  fs:si = texture
 ; column, gs:di = screen + i.  Changes eax only.
 ;
@@ -166,7 +166,7 @@ IFNDEF RC_NO_EFFECTS
 ; extern "C" void asm_walls_lit_side(...)         (sidelight)
 ; walls_textured_lit (src/render/draw.cpp) for the plan's shift and
 ; side_mask, one loop each so that no column tests them: each slice through
-; its colormap row (distance >> LIGHT_SHIFT) + side, or side alone, of the
+; its colormap row min(distance >> LIGHT_SHIFT, LIGHT_LEVELS) + side, or side alone, of the
 ; colormap LIGHT_MAP.  That is a multiple of 256, so the row is all in BH:
 ; with LIGHT_SHIFT = 7, d * 2 has d >> 7 in its high byte.  The lit compiled
 ; scalers (asm_lit_scalers, src/dos/scale.cpp) look the row up once per
@@ -197,7 +197,11 @@ IFNDEF RC_NO_EFFECTS
         add     si,[ss:ebx*2+style_base] ;   + style_base[style]
         movzx   eax,[word bp+Slice.distance] ; eax = s.distance
 IF %1
-        lea     bx,[eax*2+LIGHT_MAP]    ; bh = cmap / 256 + (d >> 7): row d >> LIGHT_SHIFT
+        mov     bx,ax                   ; bx = min(d, LIGHT_LEVELS << 7): from 2048
+        cmp     bx,LIGHT_LEVELS*128     ;   units on the darkest level
+        jb      short %%row
+        mov     bx,LIGHT_LEVELS*128
+%%row:  lea     bx,[ebx*2+LIGHT_MAP]    ; bh = cmap / 256 + min(d >> 7, LIGHT_LEVELS)
         mov     bl,0                    ; bx = cmap + row * 256
 ELSE
         mov     bx,LIGHT_MAP            ; bx = cmap: row 0
@@ -245,12 +249,12 @@ ENDP    lit_void_slice
 
 PROC    asm_walls_lit_both v:word, height:word, textures:word, screen:word
         USES    ebp, ebx, esi, edi, ds
-        LIT_WALLS 1, 1                  ; row (d >> LIGHT_SHIFT) + side
+        LIT_WALLS 1, 1                  ; row min(d >> LIGHT_SHIFT, LIGHT_LEVELS) + side
 ENDP    asm_walls_lit_both
 
 PROC    asm_walls_lit_dist v:word, height:word, textures:word, screen:word
         USES    ebp, ebx, esi, edi, ds
-        LIT_WALLS 1, 0                  ; row d >> LIGHT_SHIFT
+        LIT_WALLS 1, 0                  ; row min(d >> LIGHT_SHIFT, LIGHT_LEVELS)
 ENDP    asm_walls_lit_dist
 
 PROC    asm_walls_lit_side v:word, height:word, textures:word, screen:word
@@ -372,8 +376,12 @@ ENDIF
         mov     al,[si]
         xchg    dx,si
 IF %1
-        mov     dx,[bx+Slice.distance]  ; dl = (s.distance >> shift)
+        mov     dx,[bx+Slice.distance]  ; dx = level = s.distance >> shift
         shr     dx,cl
+        cmp     dx,LIGHT_LEVELS         ; if (level > LIGHT_LEVELS) level = LIGHT_LEVELS
+        jbe     short %%level
+        mov     dx,LIGHT_LEVELS
+%%level:                                ; dl = level
         mov     ah,[bx+Slice.side]      ;      + (s.side & side_mask): the row
         and     ah,ch
         add     dl,ah

@@ -68,7 +68,7 @@ inline std::vector<HardCase> hard_cases()
         add(0, 140, 1983, d, "grazing the corridor's south face (1 unit off)");
         add(0, 3900, 1920, ANGLE_180 + d, "grazing back along the north face");
     }
-    // the 60-cell corridor, end to end (beyond MAX_DISTANCE)
+    // the 60-cell corridor, end to end (3840 units: no column clamped)
     for (int d = -4; d <= 4; ++d)
         add(0, 130, 1952, d, "60-cell corridor east"), add(0, 3960, 1952, ANGLE_180 + d, "60-cell corridor west");
     // through the corner where two cubes touch diagonally (704, 704)
@@ -181,6 +181,23 @@ inline std::vector<SceneCase> scene_cases(const World &w)
                 }
             }
     return c;
+}
+
+// A deterministic sample of scene_cases(w) for the emulator check
+// (tests/emu/hardcases.js, `accuracy --list`): n POVs spread over the kinds
+// (the first n % KINDS kinds get one more), each kind's picked evenly along
+// its list.
+inline std::vector<SceneCase> scene_sample(const World &w, int n)
+{
+    std::vector<SceneCase> all = scene_cases(w), out;
+    for (int k = 0; k < KINDS; ++k) {
+        std::vector<SceneCase> kind;
+        for (const SceneCase &c : all)
+            if ((int)c.kind == k) kind.push_back(c);
+        size_t want = std::min(kind.size(), (size_t)(n / KINDS + (k < n % KINDS)));
+        for (size_t j = 0; j < want; ++j) out.push_back(kind[(2 * j + 1) * kind.size() / (2 * want)]);
+    }
+    return out;
 }
 
 } // namespace acc

@@ -138,7 +138,7 @@ int main(int argc, char **argv)
     constant("MIN_DISTANCE", MIN_DISTANCE, "corrected distances are MIN_DISTANCE..");
     constant("MAX_DISTANCE", MAX_DISTANCE, "  ..MAX_DISTANCE-1");
     constant("MAX_HEIGHT", MAX_HEIGHT, "the tallest slice, rows");
-    line("; render/map.h, render/draw.h, render/present.h");
+    line("; render/map.h, render/draw.h, render/present.h, render/effects.h");
     constant("EDGE", EDGE, "the map border's face");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The colormap and the lit drawer's column buffer (FRAME, 16 bits); with
@@ -147,6 +147,7 @@ int main(int argc, char **argv)
     check.replace(check.rfind("static_assert(LIGHT_OFFSET"), 26, "static_assert((u16)LIGHT_OFFSET");
     constant("LIGHT_IN_DGROUP", LIGHT_IN_DGROUP, "1: the colormap is light_dgroup in DGROUP (effects.h)");
     constant("LIGHT_BUFFER", (u16)LIGHT_BUFFER, "offset in FRAME, 16 bits (lit scenes only)");
+    constant("LIGHT_LEVELS", LIGHT_LEVELS, "a lit slice's level: min(d >> shift, LIGHT_LEVELS)");
     check.replace(check.rfind("static_assert(LIGHT_BUFFER"), 26, "static_assert((u16)LIGHT_BUFFER");
     line("");
     {
