@@ -198,9 +198,8 @@ IFNDEF RC_NO_EFFECTS
         movzx   eax,[word bp+Slice.distance] ; eax = s.distance
 IF %1
         mov     bx,ax                   ; bx = min(d, LIGHT_LEVELS << 7): from 2048
-        cmp     bx,LIGHT_LEVELS*128     ;   units on the darkest level
-        jb      short %%row
-        mov     bx,LIGHT_LEVELS*128
+        cmp     bx,LIGHT_LEVELS*128     ;   units on the darkest level (out of
+        jae     short %%far             ;   line: the usual way falls through)
 %%row:  lea     bx,[ebx*2+LIGHT_MAP]    ; bh = cmap / 256 + min(d >> 7, LIGHT_LEVELS)
         mov     bl,0                    ; bx = cmap + row * 256
 ELSE
@@ -222,6 +221,10 @@ ENDIF
         jmp     short %%next
 %%void: call    lit_void_slice          ; nothing hit: the slice is void
         jmp     short %%next
+IF %1
+%%far:  mov     bx,LIGHT_LEVELS*128     ; d >= 2048: level LIGHT_LEVELS
+        jmp     short %%row
+ENDIF
 %endmacro
 
 ; style_base[s] = ax + (s-1) * TEXTURE_BYTES for s = 1..STYLES.  Changes ax.
