@@ -31,58 +31,68 @@ asm_lit_clipped_seg dw ?                ;   and segment (the lit clipped scalers
 ; draw_walls (src/render/draw.cpp): every column's slice.  asm_scalers[rows]
 ; is the far address of the compiled scaler for a slice of that height (see
 ; src/dos/scale.cpp, which generates them into DOS-allocated code
-; segments): with fs:si = the texture column and gs:di = screen + i it
+; segments): with fs:si = the texture column and ds:di = screen + i it
 ; stores the slice's rows, clipped and centred, texel (offset + r * step)
 ; >> 16 loaded only when it changes -- about one instruction a pixel --
 ; and returns with RETF; it changes al only.  Slices taller than the view
 ; (close walls) go through `clip_slice`: their own compiled scaler from the
 ; one 64 KB segment of clipped scalers, or `clipped` for a height that did
-; not fit there.
+; not fit there.  The scalers store through DS = FRAME (no segment override
+; a pixel), so the loop reaches its own data through SS (= DGROUP): BP is
+; the slice pointer.
 PROC    asm_draw_walls v:word, height:word, textures:word, screen:word
-        USES    ebp, ebx, esi, edi
-        mov     bx,[v]                  ; bx = &v->slice[0]
+        USES    ebp, ebx, esi, edi, ds
+        mov     bp,[v]                  ; bp = &v->slice[0]
         mov     cx,[height]             ; cx = height (the table)
         mov     dx,[textures]           ; dx = textures - TEXTURE_BYTES (style 1 at 0)
         sub     dx,TEXTURE_BYTES
         mov     di,[screen]             ; di = screen + i, i = 0
-        lea     ax,[bx+View.farthest]   ; slices_end = &v->slice[VIEW_W]
+        lea     ax,[bp+View.farthest]   ; slices_end = &v->slice[VIEW_W]
         mov     [slices_end],ax
+        mov     ax,gs                   ; ds = FRAME (the scalers' stores)
+        mov     ds,ax
 ; register map of the column loop:
-;   ds:bx = &v->slice[i]    cx = height    dx = textures - 4096
-;   gs:di = screen + i    fs:si = texture column    bp = rows * 4
-@@col:  mov     bp,[bx+Slice.distance]  ; bp = &height[s.distance]
-        add     bp,bp
-        add     bp,cx
-        mov     bp,[bp]                 ; bp = rows = height[s.distance]
-        shl     bp,2                    ; bp = rows * 4 (index into scalers)
-        mov     ah,[bx+Slice.style]     ; ah = s.style
+;   ss:bp = &v->slice[i]    ds = gs = FRAME    cx = height    dx = textures - 4096
+;   ds:di = screen + i    fs:si = texture column    bx = rows * 4
+@@col:  mov     bx,[bp+Slice.distance]  ; bx = &height[s.distance]
+        add     bx,bx
+        add     bx,cx
+        mov     bx,[ss:bx]              ; bx = rows = height[s.distance]
+        shl     bx,2                    ; bx = rows * 4 (index into scalers)
+        mov     ah,[bp+Slice.style]     ; ah = s.style
         test    ah,ah                   ; !s.style: nothing hit, drawn as void
         jz      short @@void
         shl     ah,4                    ; ax = style * 4096 (al: any, cleared below)
-        movzx   si,[byte bx+Slice.texcol] ; si = s.texcol * 64
+        movzx   si,[byte bp+Slice.texcol] ; si = s.texcol * 64
         shl     si,6
         mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
         add     si,ax
         add     si,dx
-        cmp     bp,VIEW_H*4             ; rows > VIEW_H: clipped
+        cmp     bx,VIEW_H*4             ; rows > VIEW_H: clipped
         ja      short @@clip
-        call    far [bp+asm_scalers]    ; asm_scalers[rows](): the slice (ss = ds)
+        call    far [ss:bx+asm_scalers] ; asm_scalers[rows](): the slice
 @@next: inc     di                      ; ++i
-        add     bx,Slice_size
-        cmp     bx,[slices_end]         ; i < VIEW_W
+        add     bp,Slice_size
+        cmp     bp,[ss:slices_end]      ; i < VIEW_W
         jne     @@col
         RET
-@@void: call    void_slice              ; nothing hit: the slice is void
+@@void: push    bp                      ; void_slice with bp = rows * 4
+        mov     bp,bx
+        call    void_slice              ; nothing hit: the slice is void
+        pop     bp
         jmp     short @@next
 
-@@clip: call    clip_slice              ; the slice, clipped to the view
+@@clip: push    bp                      ; clip_slice with bp = rows * 4
+        mov     bp,bx
+        call    clip_slice              ; the slice, clipped to the view
+        pop     bp
         jmp     short @@next
 ENDP    asm_draw_walls
 
 ; A slice taller than the view (rows = bp / 4 > VIEW_H): its compiled
 ; scaler asm_clipped[rows - VIEW_H - 1] in segment asm_clipped_seg, or if
 ; that is 0 (no room for it at this height scale) `clipped`.  fs:si =
-; texture column, gs:di = screen + i.  Changes eax only.
+; texture column, di = screen + i, ds = FRAME.  Changes eax only.
 PROC    clip_slice NEAR
         shr     bp,1                    ; bp = rows * 2
         mov     ax,[bp+asm_clipped-(VIEW_H+1)*2] ; ax = asm_clipped[rows - VIEW_H - 1] (ss = ds)

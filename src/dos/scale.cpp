@@ -7,7 +7,7 @@ namespace {
 // Compiled scalers (after Wolfenstein 3-D): one routine per slice height,
 // generated into two DOS-allocated code segments, both allocated at the
 // first textured frame (before the report measures Memory) and never again.
-// Called far with fs:si = the texture column and gs:di = screen + column,
+// Called far with fs:si = the texture column and ds:di = screen + column,
 // the scaler for height H does draw_column + draw_slice for that height
 // with everything known in advance: step = scale = (TEX << 16) / H, top =
 // (VIEW_H - H) >> 1 and, if top < 0 (a clipped slice), offset = -top * step,
@@ -16,7 +16,8 @@ namespace {
 // and then CB (retf).  The lit set does the same with the colormap look-up
 // after each load.
 //   `segment`: heights 0..VIEW_H, made once, in as few segments as hold
-//     them (one of 59 KB at 240x120; two for the 320x160 benchmark build),
+//     them (one of 52 KB at 240x120, the lit set 57; two for the 320x160
+//     benchmark build),
 //     each allocated to its exact size; asm_scalers[rows] is each one's far
 //     address.
 //   `clipped_segment` (64 KB): CB at offset 0, then the clipped heights
@@ -24,9 +25,9 @@ namespace {
 //     covers more distances than a taller one), made again into the same
 //     bytes whenever the height scale changes; asm_clipped[rows -
 //     VIEW_H - 1] is each one's offset, 0 for a height that did not fit
-//     (asm/draw.asm draws those with `clipped`).  At most 857 bytes a
-//     height: every clipped height fits up to height scale 11000 (10000:
-//     73 heights, 54 KB); at 20000 heights 121..253 do.
+//     (asm/draw.asm draws those with `clipped`).  At most 737 bytes a
+//     height: every clipped height fits up to height scale 14000 (10000:
+//     73 heights, 45 KB); at 20000 100 of the 143 do.
 // One set of scalers: the plain ones (asm_draw_walls) or the lit ones
 // (asm_walls_lit), each in its own segments, built the first time a frame
 // of its kind is drawn: a scene builds the one set its plan uses
@@ -60,16 +61,17 @@ struct Shape {
     }
 };
 
-// A plain scaler's row r is
+// Both sets are called with DS = FRAME, so a store needs no segment
+// override (on a 386SX every instruction byte is bus time: the GS prefix
+// made a store 10.5 clocks, 9 without).  A plain scaler's row r is
 //     64 8A 44 tt        mov al,[fs:si+tt]         only when tt changes
-//     65 88 85 dd dd     mov [gs:di+(top+r)*VIEW_W],al
-// A lit one is called with DS = FRAME and ds:bx = the colormap row:
+//     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
+// A lit one's ds:bx is the colormap row:
 //     64 8A 44 tt D7     mov al,[fs:si+tt] / xlatb  only when tt changes
 //     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
-// so the colormap is looked up once per texel load, not per pixel, and the
-// store is a byte shorter (the lit set is 57 KB at 240x120, the plain 59).
+// so the colormap is looked up once per texel load, not per pixel.
 constexpr u16 load_bytes(bool lit) { return lit ? 5 : 4; }
-constexpr u16 store_bytes(bool lit) { return lit ? 4 : 5; }
+constexpr u16 store_bytes(bool) { return 4; }
 
 // The bytes emit(height, lit) makes, counted without making them: a store a
 // row, a load for each texel (a step of a texel or more loads one every
@@ -100,12 +102,7 @@ u16 emit(i32 height, bool lit, u8 AUX *out)
             o += load_bytes(lit);
             last = t;
         }
-        if (lit) {
-            *(u32 AUX *)o = 0x00008588u | (u32)d << 16; // mov [di+d],al
-        } else {
-            *(u32 AUX *)o = 0x00858865u | (u32)(u8)d << 24; // mov [gs:di+d],al
-            o[4] = (u8)(d >> 8);
-        }
+        *(u32 AUX *)o = 0x00008588u | (u32)d << 16; // mov [di+d],al
         o += store_bytes(lit);
     }
     *o++ = 0xCB; // retf
