@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // report.js -- the real-hardware section of docs/performance.md.
-//   node tools/cyclemodel/report.js [--windows 50,150,250] [--frames 3] [--no-dosboxx]
+//   node tools/cyclemodel/report.js [--windows 100,300,500] [--frames 3] [--no-dosboxx]
 //   node tools/cyclemodel/report.js --scene 'DATA\DEMOLIT.SCN' [--windows ...]
 //     (one scene, the asm path only: prints the modelled f/s and stage ms per
 //     machine, writes --json, leaves --out alone; docs/effects.md's figures)
@@ -149,7 +149,7 @@ async function main() {
     map: { type: "string", default: path.join(ROOT, "build/dos/RAYCASTR.EXE.map") },
     out: { type: "string", default: path.join(ROOT, "docs/performance.md") },
     json: { type: "string", default: path.join(ROOT, "build/cyclemodel.json") },
-    windows: { type: "string", default: "50,150,250" },
+    windows: { type: "string", default: "100,300,500" },
     frames: { type: "string", default: "3" },
     "no-dosboxx": { type: "boolean", default: false },
     scene: { type: "string" },

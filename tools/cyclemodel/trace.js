@@ -5,8 +5,9 @@
 // (its own socket, killed at the end) and gets its commands as typed keys:
 //   debug RAYCASTR.EXE ...   (autoexec: stops at the program's entry)
 //   BP cs:render_frame       once-a-frame breakpoint, from the link map
-//   F5 x skip                run to the (skip+1)-th frame; keys typed ahead
-//                            wait in the terminal until the debugger stops
+//   (F11) F5 x (skip+1)      run to the (skip+1)-th render_frame after the
+//                            start-up's: one step off the breakpoint, then F5,
+//                            each stop waited for
 //   BPDEL * / LOGL FFFFFFF   log every instruction from there on
 // LOGCPU.TXT is a named pipe (DOSBox writes it in its working directory), so
 // the trace is aggregated as it is written and never stored.  Reading stops
@@ -66,7 +67,7 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
     const reading = read(path.join(dir, "LOGCPU.TXT"), agg, { mode, frames, onProgress }, timeoutMs);
     line(`BP ${seg}:${agg.markAddr.toString(16).toUpperCase()}`);
     if (mode === "frames") {
-      for (let i = 0; i < skip; i++) keys("F5");
+      for (let i = 0; i <= skip; i++) await nextFrame(tmux, keys, i > 0);
       line("BPDEL *");
     }
     line("LOGL FFFFFFF");
@@ -77,6 +78,26 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
     LIVE.delete(sock);
     fs.rmSync(dir, { recursive: true, force: true });
   }
+}
+
+// Runs to the next stop at the breakpoint and waits for it: the cycle
+// count in the register overview has moved and it no longer says
+// "(Running)".  F5 from the breakpoint's own address leaves that breakpoint
+// off until some later event, so a plain F5 passed one render_frame or two
+// depending on the build's cycles a frame (two builds' windows were frames
+// apart); one instruction stepped first (F11) makes every F5 stop at the
+// very next frame.
+async function nextFrame(tmux, keys, atBreakpoint) {
+  const cycles = (screen) => (screen.match(/ESP=[0-9A-F]{8} +(\d+)/) || [])[1];
+  const before = cycles(tmux("capture-pane", "-p", "-t", "t"));
+  if (atBreakpoint) keys("F11");
+  keys("F5");
+  for (const t0 = Date.now(); Date.now() - t0 < 60000; await sleep(10)) {
+    const screen = tmux("capture-pane", "-p", "-t", "t");
+    const now = cycles(screen);
+    if (now && now !== before && !screen.includes("(Running)")) return;
+  }
+  throw new Error("dosbox-debug did not stop at the breakpoint within a minute");
 }
 
 // Feeds the pipe's lines to agg until the window is complete: startup ends at
