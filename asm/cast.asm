@@ -17,7 +17,8 @@
 ;    ties go to XZ).
 ;  * the walk's cross-axis bounds test is hoisted out of the loop: before
 ;    walking, the number of boundaries whose cross coordinate is still
-;    inside the map is computed with one DIV (IDIV for a negative step), and
+;    inside the map is computed with one DIV (IDIV for a negative step;
+;    none for the second ray when its reach cannot get to the edge), and
 ;    the walk count is the smaller of that and the reach count (the C++
 ;    tests every step; cross moves monotonically, so the first step outside
 ;    ends both the same way).  The C++'s cap of 65 boundaries is not needed:
@@ -84,6 +85,18 @@ ELSE
 ENDIF
 %endmacro
 
+; The second ray (ecx = n boundaries within reach) moves its cross by
+; |step| <= 64 units (and a rounding) a boundary, so if %1 = the room left
+; toward the map's edge is n * 64 units or more, all n are inside and
+; min(n, m) = n without the division (DIV 32 is 38 clocks on a 386): jump
+; to %2.  Clobbers edx.
+%macro SURELY_INSIDE 2
+        mov     edx,%1                  ; edx = room / 2^22, in 64-unit boundaries
+        shr     edx,22
+        cmp     edx,ecx                 ; room >= n * 64 units: n stays
+        jae     short %2
+%endmacro
+
 ; Boundaries with cross inside the map: m = (LIMIT - 1 - cross) / step + 1
 ; (step > 0) or cross / -step + 1 (step < 0); none (jump to %4) when the
 ; first is outside.  %1 = step sign (1: +), %2 = step table, %3 = 0: ecx =
@@ -94,11 +107,17 @@ IF %1
         mov     eax,CROSS_LIMIT-1       ; if ((u32)cross >= LIMIT): none
         sub     eax,esi                 ; eax = LIMIT - 1 - cross
         jb      %4                      ;   (cross > LIMIT - 1)
+IF %3
+        SURELY_INSIDE eax,%%keep        ; all n boundaries inside: no division
+ENDIF
         cdq                             ; edx = 0 (eax >= 0)
         div     [dword fs:bp+%2]        ; eax = m - 1 = (LIMIT - 1 - cross) / step
 ELSE
         cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): none
         jae     %4                      ;   (cross >= LIMIT or < 0)
+IF %3
+        SURELY_INSIDE esi,%%keep        ; all n boundaries inside: no division
+ENDIF
         mov     eax,esi                 ; eax = cross (>= 0)
         cdq                             ; edx = 0
         idiv    [dword fs:bp+%2]        ; eax = -(m - 1) = cross / step (truncated, step < 0)
