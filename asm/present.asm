@@ -59,12 +59,22 @@ ENDP    asm_blit
 %%keep:
 %endmacro
 
+; One row of a strip: dst[x] = src[x] for its PRESENT_STRIP bytes, then
+; si, di to the next row.
+%macro STRIP_ROW 0
+%rep PRESENT_STRIP/4
+        movsd                           ; dst[x] = src[x], 4 at a time
+%endrep
+        add     si,VIEW_W-PRESENT_STRIP ; next row
+        add     di,SCREEN_W-PRESENT_STRIP
+%endmacro
+
 ; Every strip's rows above (%1 = 1) or below (%1 = 0) the band, a strip
 ; of PRESENT_STRIP columns at a time: rows [top, mtop) or [mtop + m, top +
 ; h) of strip g, h = h[g] > m, top = (VIEW_H - h) >> 1.  dx = m; the
 ; frame holds h[] at bp - PRESENT_STRIPS and mtop at bp - PRESENT_STRIPS - 2.
 ; register map of the strips:
-;   ss:bx = &h[g]    dx = m    ax = h, then the strip's column    cx = top, then rows
+;   ss:bx = &h[g]    dx = m    ax = h, then the strip's column    cx = top, then rows, then pairs
 ;   ds:si = src row    es:di = dst row
 %macro STRIPS 1
         lea     bx,[bp-PRESENT_STRIPS]  ; bx = &h[0] (g = 0)
@@ -98,14 +108,14 @@ ENDIF
         add     di,ax
         test    cx,cx                   ; no rows: next strip
         jz      short %%skip
-%%rows:
-%rep PRESENT_STRIP/4
-        movsd                           ; dst[x] = src[x], 4 at a time
-%endrep
-        add     si,VIEW_W-PRESENT_STRIP ; next row
-        add     di,SCREEN_W-PRESENT_STRIP
-        dec     cx                      ; one row fewer
-        jnz     %%rows
+        shr     cx,1                    ; cx = pairs of rows, CF = one row first
+        jnc     short %%pair
+        STRIP_ROW                       ; the odd row
+        jcxz    %%skip                  ; no pair left: next strip
+%%pair: STRIP_ROW                       ; two rows a turn: the loop's DEC/JNZ
+        STRIP_ROW                       ;   (11 clocks on the SX) once per two
+        dec     cx                      ; one pair fewer
+        jnz     %%pair
 %%skip: inc     bx                      ; ++g
         cmp     bx,bp
         jb      %%next
