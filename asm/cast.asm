@@ -144,7 +144,11 @@ ENDIF
 ;   esi = cross (16.16 y)    edx = step (TrigTables.xstep_y)    ds:di = &xwall[k]
 ;   dk = %2 (immediate)    cx = boundaries left    bx = line offset (cross >> 22) * 64    al = face
 %%walk: add     esi,edx                 ; cross += step
-        add     di,%2                   ; k += dk
+IF %2 = 1
+        inc     di                      ; k += dk (+1; one byte: on the SX every byte is bus time)
+ELSE
+        dec     di                      ; k += dk (-1)
+ENDIF
         shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
         and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
         or      al,[bx+di]              ; f = xwall[line + k]
@@ -233,9 +237,9 @@ ELSE
 ENDIF
         mov     [bx+Slice.angle],edx    ; .angle, .side, .pad
 ; corrected_distance: d = ((i64)length * view_cos[i] + 2^45) >> 46, clamped
-        mov     si,[view_cos_ptr]       ; edx:eax = length * t->view_cos[i]
-        mov     eax,ecx
-        imul    [dword fs:si]
+        mov     si,[view_cos_ptr]       ; edx:eax = t->view_cos[i] * length (the length
+        mov     eax,[fs:si]             ;   the multiplier: below 2^29 inside the map, where
+        imul    ecx                     ;   view_cos is near 2^30: the 386 ends sooner)
         add     edx,2000h-MIN_DISTANCE*4000h ; + 2^45 (the low half gets 0), - MIN_DISTANCE * 2^46
         sar     edx,14                  ; edx = d - MIN_DISTANCE = >> 46
         cmp     edx,MAX_DISTANCE-1-MIN_DISTANCE ; d outside MIN_DISTANCE..MAX_DISTANCE-1: clamp
