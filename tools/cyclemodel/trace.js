@@ -81,8 +81,8 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
 }
 
 // Runs to the next stop at the breakpoint and waits for it: the cycle
-// count in the register overview has moved and it no longer says
-// "(Running)".  F5 from the breakpoint's own address leaves that breakpoint
+// count in the register overview has moved by more than F11's one step
+// (a frame is about 100,000) and it no longer says "(Running)".  F5 from the breakpoint's own address leaves that breakpoint
 // off until some later event, so a plain F5 passed one render_frame or two
 // depending on the build's cycles a frame (two builds' windows were frames
 // apart); one instruction stepped first (F11) makes every F5 stop at the
@@ -95,7 +95,7 @@ async function nextFrame(tmux, keys, atBreakpoint) {
   for (const t0 = Date.now(); Date.now() - t0 < 60000; await sleep(10)) {
     const screen = tmux("capture-pane", "-p", "-t", "t");
     const now = cycles(screen);
-    if (now && now !== before && !screen.includes("(Running)")) return;
+    if (now && Number(now) - Number(before || 0) > 1000 && !screen.includes("(Running)")) return; // not F11's step
   }
   throw new Error("dosbox-debug did not stop at the breakpoint within a minute");
 }
