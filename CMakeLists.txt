@@ -48,7 +48,7 @@ set(RAYCASTR_DOS
     SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp src/dos/routines.cpp src/dos/scale.cpp
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
-    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/draw.asm asm/present.asm)
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm)
 dos_executable(NAME RAYCASTR.EXE ${RAYCASTR_DOS})
 # Benchmark-only builds with another view size (docs/performance.md): the
 # same program, one table step per column, the view centred on the screen.

@@ -34,6 +34,11 @@ void textured_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
     else walls_textured_lit(v, h, p);
 }
 
+void dda_asm(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
+{
+    asm_view_dda(w, t, camera_tables(), x, y, angle, v);
+}
+
 void flat_asm(const View *v, const HeightTables *h, const WallPaint *p)
 {
     asm_walls_flat(v, h->height, p->flat, p->screen);
@@ -45,8 +50,6 @@ void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 }
 } // namespace
 
-const Routines FAST_ROUTINES = {asm_gen_view,
-                                asm_fill_floor_ceiling,
-                                asm_blit,
-                                asm_present_view,
-                                {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};
+const Routines FAST_ROUTINES = {
+    asm_gen_view,           view_fine, dda_asm,          view_float,
+    asm_fill_floor_ceiling, asm_blit,  asm_present_view, {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};

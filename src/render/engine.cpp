@@ -167,10 +167,10 @@ static void cast_view(Engine *e)
     switch (e->precision) {
     case Precision::FINE:
         plat::bind_aux(e->fine);
-        gen_view_fine(&e->walls, aux_ptr<FineTables>(e->fine), x, y, a, &e->view, nullptr);
+        active_routines->gen_fine(&e->walls, aux_ptr<FineTables>(e->fine), x, y, a, &e->view);
         break;
-    case Precision::DDA: gen_view_dda(&e->walls, t, x, y, a, &e->view, nullptr); break;
-    case Precision::FLOAT: gen_view_float(&e->walls, x, y, a, &e->view, nullptr); break;
+    case Precision::DDA: active_routines->gen_dda(&e->walls, t, x, y, a, &e->view); break;
+    case Precision::FLOAT: active_routines->gen_float(&e->walls, x, y, a, &e->view); break;
     default: active_routines->gen_view(&e->walls, t, x, y, a, &e->view); break;
     }
 }

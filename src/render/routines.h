@@ -1,18 +1,24 @@
 // routines.h -- the engine's hot routines, chosen at run time.
 //
 // RAYCASTR.EXE carries two sets: the portable C++ ones (the reference) and
-// the 386 assembly ones (asm/cast.asm: all of GenView; asm/draw.asm; asm/present.asm), which
+// the 386 assembly ones (asm/cast.asm: all of GenView; asm/variants.asm: the
+// precision variants'; asm/draw.asm; asm/present.asm), which
 // must give the same bits.  The engine calls through `active_routines`;
 // /C points it at the C++ set and /SELFTEST runs both side by side.
 #pragma once
 #include "render/cast.h"
 #include "render/effects.h"
 #include "render/tables.h"
+#include "variants/variants.h"
 
 using WallDrawer = void (*)(const View *v, const HeightTables *h, const WallPaint *p);
 
 struct Routines {
     void (*gen_view)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
+    // The precision variants' GenViews (/P:fine, dda, float; variants.h).
+    void (*gen_fine)(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
+    void (*gen_dda)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
+    void (*gen_float)(const WallMaps *w, i32 x, i32 y, i32 angle, View *v);
     void (*fill_floor_ceiling)(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
     void (*present_view)(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);

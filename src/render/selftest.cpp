@@ -33,17 +33,34 @@ Text &log_column(Text &t, const char *name, const Slice &c)
 
 View ref_view; // ~1.9 KB: static, not on the stack (test's View is e->view)
 
+// One View of GenView p (seed: gen_view) by the set r.
+void gen(const Routines &set, Precision p, Engine *e, i32 x, i32 y, i32 a, View *v)
+{
+    const TrigTables AUX *t = aux_ptr<TrigTables>(e->trig);
+    switch (p) {
+    case Precision::FINE:
+        plat::bind_aux(e->fine);
+        set.gen_fine(&e->walls, aux_ptr<FineTables>(e->fine), x, y, a, v);
+        break;
+    case Precision::DDA: set.gen_dda(&e->walls, t, x, y, a, v); break;
+    case Precision::FLOAT: set.gen_float(&e->walls, x, y, a, v); break;
+    default: set.gen_view(&e->walls, t, x, y, a, v); break;
+    }
+    plat::bind_aux(e->trig);
+}
+
 // One whole View (VIEW_W rays, each both axis rays and the corrected
-// distance) from (x, y) looking at `a`, by ref and by test; a View that
-// differs is one mismatch, described by its first differing column.
-void view_case(Engine *e, const Routines &ref, const Routines &test, i32 x, i32 y, i32 a, SelftestResult *r)
+// distance) of GenView p from (x, y) looking at `a`, by ref and by test; a
+// View that differs is one mismatch, described by its first differing column.
+void view_case(Engine *e, const Routines &ref, const Routines &test, Precision which, i32 x, i32 y, i32 a,
+               SelftestResult *r)
 {
     View &test_view = e->view;
-    const TrigTables AUX *t = aux_ptr<TrigTables>(e->trig);
-    ref.gen_view(&e->walls, t, x, y, a, &ref_view);
-    test.gen_view(&e->walls, t, x, y, a, &test_view);
+    gen(ref, which, e, x, y, a, &ref_view);
+    gen(test, which, e, x, y, a, &test_view);
     r->rays += VIEW_W;
     Text line;
+    if (which != Precision::SEED) line.str(PRECISION_NAMES[(int)which]).chr(' ');
     line.str("view ").num(x).chr(' ').num(y).chr(' ').num(a).chr(':');
     for (int i = 0; i < VIEW_W; ++i) {
         const Slice &p = ref_view.slice[i], &q = test_view.slice[i];
@@ -168,6 +185,10 @@ void walls_case(Engine *e, const Routines &ref, const Routines &test, int k, Sel
 
 void selftest_rays(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
 {
+    Precision was = e->precision;
+    Text err;
+    bool fine = e->fine.seg || engine_precision(e, Precision::FINE, &err); // its tables, if memory allows
+    e->precision = was;
     plat::bind_aux(e->trig);
     static const i32 offsets[][2] = {{CELL / 2, CELL / 2}, {0, CELL / 2}, {CELL / 2, 0}, {0, 0}, {17, 45}, {63, 1}};
     int n = 0;
@@ -175,8 +196,11 @@ void selftest_rays(Engine *e, const Routines &ref, const Routines &test, Selftes
         for (i32 col = 0; col < MAP_CELLS; col += POV_STRIDE, ++n) {
             const i32 *d = offsets[n % 6];
             if (r->poll) r->poll();
-            for (i32 a = HALF_FOV; a < ANGLES; a += VIEW_W) // the fans cover every angle once
-                view_case(e, ref, test, col * CELL + d[0], row * CELL + d[1], a, r);
+            for (int p = 0; p < PRECISIONS; ++p) {
+                if ((p == (int)Precision::FINE && !fine) || (p == (int)Precision::FLOAT && !plat::has_fpu())) continue;
+                for (i32 a = HALF_FOV; a < ANGLES; a += VIEW_W) // the fans cover every angle once
+                    view_case(e, ref, test, (Precision)p, col * CELL + d[0], row * CELL + d[1], a, r);
+            }
         }
 }
 

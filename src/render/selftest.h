@@ -18,7 +18,9 @@ struct SelftestResult {
 // Views from POVs every 8 cells over the whole map (cell centres, x and y
 // boundaries, grid corners and off-grid points), six per POV so that their
 // fans cover all 1440 angles (the axes and diagonals, and either side of
-// them, included).  Overwrites e->view (test's Views).
+// them, included), for the seed's GenView and each precision variant's
+// (fine: if its tables fit in memory; float: with an FPU).  Overwrites
+// e->view (test's Views); allocates e->fine if it was not.
 void selftest_rays(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r);
 
 // `count` frames from POVs spread over the scene's open cells; each is

@@ -27,18 +27,22 @@ constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;
 
 i32 abs32(i32 v) { return v < 0 ? -v : v; }
 
-// n / d for a quotient below 2^32: one 386 DIV in RAYCASTR.EXE (a u64
-// division would be a software long division, ~20 times slower).
-u32 div_64_32(u64 n, u32 d)
+// n / d and n % d for a quotient below 2^32: one 386 DIV in RAYCASTR.EXE (a
+// u64 division would be a software long division, ~20 times slower).
+struct DivMod {
+    u32 q, r;
+};
+DivMod divmod_64_32(u64 n, u32 d)
 {
 #if defined(RC_DOS)
     u32 q, r;
     __asm__("divl %4" : "=a"(q), "=d"(r) : "a"((u32)n), "d"((u32)(n >> 32)), "rm"(d));
-    return q;
+    return DivMod{q, r};
 #else
-    return fitsu32(n / d);
+    return DivMod{fitsu32(n / d), (u32)(n % d)};
 #endif
 }
+u32 div_64_32(u64 n, u32 d) { return divmod_64_32(n, d).q; }
 
 // 64 units / |r| in 16.16 (r a 16.16 direction component), capped at
 // FAR_LIMIT: |r| <= 2^9 gives at least 2^29 already.
@@ -78,45 +82,29 @@ i32 perp_units(u32 length, fix2_30 cosine)
     return fits32((perp + ((i64)1 << 45)) >> 46);
 }
 
-// One boundary map, n boundaries from boundary k, as cast.cpp's walk.
-template <int LINE_STRIDE, int BOUNDARY_STRIDE>
-u8 walk(const u8 *map, i32 &k, fix16_16 &cross, fix16_16 step, i32 dk, i32 n)
-{
-    for (; n > 0; --n) {
-        if ((u32)cross >= CROSS_LIMIT) return 0;
-        u8 f = map[(cross >> 22) * LINE_STRIDE + k * BOUNDARY_STRIDE];
-        if (f) return f == EDGE ? 0 : f;
-        k += dk;
-        cross = fits32((i64)cross + step);
-    }
-    return 0;
-}
-
 // The nearest quarter degree of 4 * pov + offset (+ 1/2) in fine units.
 i32 fine_to_quarter(i32 a) { return ((a + 2) >> 2) % ANGLES; }
 
-// DDA's and float's Slice.angle: pov + the nearest 1/4 degree of atan;
-// DDA's camera factor tan 30 * (i - 119.5) / 120 in 16.16.
-i16 quarter_offset[VIEW_W];
-fix16_16 dda_camera[VIEW_W];
-bool quarter_ready = false;
+CameraTables cameras;
+bool cameras_ready = false;
+} // namespace
 
-void build_quarter_offsets()
+const CameraTables *camera_tables()
 {
-    if (quarter_ready) return;
+    if (cameras_ready) return &cameras;
     constexpr i64 TAN30_Q30 = 619925131; // tan 30 degrees * 2^30
     for (int i = 0; i < VIEW_W; ++i) {
         i64 cam = TAN30_Q30 * (2 * i - (VIEW_W - 1)) / VIEW_W;
-        dda_camera[i] = (fix16_16)((cam + (1 << 13)) >> 14);
+        cameras.camera[i] = (fix16_16)((cam + (1 << 13)) >> 14);
     }
     for (int i = VIEW_W / 2; i < VIEW_W; ++i) {
         i32 q = (atan_column(i, 8 * 360) + 1) >> 1; // floor in 1/8 degrees -> nearest 1/4
-        quarter_offset[i] = (i16)q;
-        quarter_offset[VIEW_W - 1 - i] = (i16)-q;
+        cameras.quarter[i] = (i16)q;
+        cameras.quarter[VIEW_W - 1 - i] = (i16)-q;
     }
-    quarter_ready = true;
+    cameras_ready = true;
+    return &cameras;
 }
-} // namespace
 
 i32 atan_column(int i, i32 per_turn)
 {
@@ -168,10 +156,16 @@ void gen_view_seed(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32
 
 // ---- fine -----------------------------------------------------------------
 // Entry k of a quadrant is (k + 1/2) / 16 degrees, so no ray is exactly
-// axial: every step and length is finite, and no angle needs a special case.
-// tan and 1/cos reach 1833 next to 90 degrees, hence 12.20; the step per
-// 64 units (tan << 2 in 16.16) and the first partial step are capped at
-// FAR_LIMIT, which is already out of the map.
+// axial and no angle needs a special case.  The ray is one line for both
+// walks: the line through the POV whose cross moves t = tan_q[k] / 2^20
+// units a unit along, on the axis where that tangent is >= 1 (the major
+// walk; 12.20 holds it to 2^-21, an angle within 2^-22 rad).  At a units
+// along the major walk's cross offset is floor(a t / 16) (16.16); the minor
+// walk meets the same line b units along at floor(b 2^36 / t), kept as
+// quotient and remainder from boundary to boundary.  So at every grid
+// corner both walks agree on which side of it the ray passes (a t against
+// b 2^20; equal: through it, into the cell beyond both lines).  With two
+// separately rounded tangents a ray beside a corner could slip between them.
 
 namespace {
 struct FineAxis {
@@ -180,20 +174,62 @@ struct FineAxis {
     fix16_16 cross;
 };
 
-FineAxis fine_axis(const u8 *map, bool x_axis, i32 p, i32 q, bool forward, bool cross_forward, fix12_20 tan_a)
+// A walk's cross: base (the POV's cross coordinate << 16) plus or minus
+// the offset, with bias -1 toward negative cross (as cast.cpp: a cross
+// exactly on a line names the cell the ray enters).
+struct Cross {
+    fix16_16 base, bias;
+    bool forward;
+    fix16_16 at(i32 offset) const { return base + (forward ? offset : -offset) + bias; }
+    fix16_16 step(fix16_16 cross, i32 by) const { return forward ? cross + by : cross - by; }
+};
+
+template <int LINE_STRIDE, int BOUNDARY_STRIDE>
+u8 face_at(const u8 *map, i32 k, fix16_16 cross)
+{
+    return map[(cross >> 22) * LINE_STRIDE + k * BOUNDARY_STRIDE];
+}
+
+// The major walk: cross offset floor(a * t / 16) at a units along, 4 t
+// more per boundary, both capped at FAR_LIMIT (already out of the map).
+template <int LINE_STRIDE, int BOUNDARY_STRIDE>
+FineAxis major_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20 t)
 {
     i32 along = (p & ~(CELL - 1)) + (forward ? CELL : 0);
-    i64 partial = ((i64)abs32(along - p) * tan_a + 8) >> 4; // 16.16
-    if (partial > FAR_LIMIT) partial = FAR_LIMIT;
-    i64 step64 = (i64)tan_a << 2;
+    i64 partial = ((i64)abs32(along - p) * t) >> 4;
+    i64 step64 = (i64)t << 2;
     fix16_16 step = (fix16_16)(step64 > FAR_LIMIT ? FAR_LIMIT : step64);
-    fix16_16 bias = cross_forward ? 0 : -1; // through a corner: the cell it enters (cast.cpp)
-    fix16_16 cross = fits32(((i64)q << 16) + (cross_forward ? partial : -partial) + bias);
-    if (!cross_forward) step = -step;
-    i32 k = along >> 6;
-    u8 f = x_axis ? walk<MAP_CELLS, 1>(map, k, cross, step, forward ? 1 : -1, MAP_CELLS + 1)
-                  : walk<1, MAP_CELLS>(map, k, cross, step, forward ? 1 : -1, MAP_CELLS + 1);
-    return f ? FineAxis{f, k << 6, cross - bias} : FineAxis{0, 0, 0};
+    fix16_16 cross = c.at((i32)(partial > FAR_LIMIT ? FAR_LIMIT : partial));
+    for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
+        if ((u32)cross >= CROSS_LIMIT) break;
+        u8 f = face_at<LINE_STRIDE, BOUNDARY_STRIDE>(map, k, cross);
+        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
+        cross = c.step(cross, step);
+    }
+    return FineAxis{0, 0, 0};
+}
+
+// The minor walk: cross offset floor(b * 2^36 / t) at b units along (t >=
+// 2^20: at most 2^22), 2^42 / t more per boundary, quotient and remainder
+// carried exactly.
+template <int LINE_STRIDE, int BOUNDARY_STRIDE>
+FineAxis minor_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20 t)
+{
+    i32 along = (p & ~(CELL - 1)) + (forward ? CELL : 0);
+    DivMod first = divmod_64_32((u64)abs32(along - p) << 36, (u32)t);
+    DivMod per = divmod_64_32((u64)1 << 42, (u32)t);
+    fix16_16 cross = c.at((i32)first.q);
+    u32 rest = first.r;
+    for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
+        if ((u32)cross >= CROSS_LIMIT) break;
+        u8 f = face_at<LINE_STRIDE, BOUNDARY_STRIDE>(map, k, cross);
+        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
+        rest += per.r;
+        bool carry = rest >= (u32)t;
+        if (carry) rest -= (u32)t;
+        cross = c.step(cross, (i32)per.q + carry);
+    }
+    return FineAxis{0, 0, 0};
 }
 
 u32 fine_length(i32 along, i32 p, fix12_20 sec)
@@ -213,8 +249,15 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
         i32 quadrant = a / FINE_Q, k = a % FINE_Q;
         bool east = quadrant == 0 || quadrant == 3, south = quadrant <= 1;
         i32 kx = (quadrant & 1) ? FINE_Q - 1 - k : k, ky = FINE_Q - 1 - kx;
-        FineAxis hx = fine_axis(w->xwall, true, x, y, east, south, f->tan_q[kx]);
-        FineAxis hy = fine_axis(w->ywall, false, y, x, south, east, f->tan_q[ky]);
+        Cross cy{y << 16, south ? 0 : -1, south}, cx{x << 16, east ? 0 : -1, east};
+        FineAxis hx, hy;
+        if (kx >= FINE_Q / 2) { // steep: XZ is the major walk, tan_q[kx] >= 1
+            hx = major_walk<MAP_CELLS, 1>(w->xwall, x, cy, east, f->tan_q[kx]);
+            hy = minor_walk<1, MAP_CELLS>(w->ywall, y, cx, south, f->tan_q[kx]);
+        } else {
+            hy = major_walk<1, MAP_CELLS>(w->ywall, y, cx, south, f->tan_q[ky]);
+            hx = minor_walk<MAP_CELLS, 1>(w->xwall, x, cy, east, f->tan_q[ky]);
+        }
         u32 lx = hx.face ? fine_length(hx.along, x, f->sec_q[kx]) : 0xFFFFFFFF;
         u32 ly = hy.face ? fine_length(hy.along, y, f->sec_q[ky]) : 0xFFFFFFFF;
         u8 style = 0, col = 0;
@@ -242,11 +285,11 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
 
 void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v, i32 *raw)
 {
-    build_quarter_offsets();
+    const CameraTables *c = camera_tables();
     fix16_16 dir_x = (t->cosine[angle] + (1 << 13)) >> 14, dir_y = (t->sine[angle] + (1 << 13)) >> 14;
     v->farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
-        fix16_16 cam16 = dda_camera[i]; // tan30 * cameraX
+        fix16_16 cam16 = c->camera[i]; // tan30 * cameraX
         fix16_16 rdx = fits32(dir_x - (((i64)dir_y * cam16 + 0x8000) >> 16));
         fix16_16 rdy = fits32(dir_y + (((i64)dir_x * cam16 + 0x8000) >> 16));
         i32 map_x = x >> 6, map_y = y >> 6;
@@ -294,7 +337,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
                 side_y += delta_y;
             }
         }
-        i32 qa = angle + quarter_offset[i];
+        i32 qa = angle + c->quarter[i];
         qa = qa < 0 ? qa + ANGLES : qa >= ANGLES ? qa - ANGLES : qa;
         i32 d = finish_column(v, i, style, col, y_wall, (perp + 0x8000) >> 16, qa, raw);
         if (d > v->farthest) v->farthest = d;
@@ -302,8 +345,14 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
 }
 
 // The float variant's Slice.angle (variant_float.cpp has no tables).
-i32 variant_quarter_offset(int i)
+i32 variant_quarter_offset(int i) { return camera_tables()->quarter[i]; }
+
+void view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v)
 {
-    build_quarter_offsets();
-    return quarter_offset[i];
+    gen_view_fine(w, f, x, y, angle, v, nullptr);
 }
+void view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
+{
+    gen_view_dda(w, t, x, y, angle, v, nullptr);
+}
+void view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v) { gen_view_float(w, x, y, angle, v, nullptr); }

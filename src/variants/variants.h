@@ -45,6 +45,19 @@ void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *ra
 // atan((i - 119.5) / focal).
 i32 variant_quarter_offset(int i);
 
+// The pinhole columns (built on first use, in DGROUP; asm/variants.asm
+// reads them): dda's camera factor and dda's and float's angle offset.
+struct CameraTables {
+    fix16_16 camera[VIEW_W]; // tan 30 * (i - 119.5) / 120, 16.16
+    i16 quarter[VIEW_W];     // the nearest 1/4 degree of atan((i - 119.5) / focal)
+};
+const CameraTables *camera_tables();
+
+// The variants as routines.h slots (no raw distances): the C++ reference.
+void view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
+void view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
+void view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v);
+
 // The shared ending of a column: clamps, Slice, farthest.  y_wall: the hit
 // is on a wall of constant y (sidelight darkens those).
 inline i32 finish_column(View *v, int i, u8 style, u8 texcol, bool y_wall, i32 raw_distance, i32 angle_q, i32 *raw)

@@ -45,20 +45,6 @@ long floor_of(const std::string &map, Kind k)
     }
 }
 
-// Known failures, listed so that the suite passes only if exactly these
-// fail: fine's two walks (XZ and YZ) round their 12.20 tangents apart, and a
-// ray passing 0.0005 units beside a grid corner squeezes between them (the XZ
-// ray passes on one side of the corner, the YZ ray on the other, so neither
-// sees the wall there and the next boundary's wall, 64 units farther, wins).
-// HARD.SCN has one such corner, seen from two mirror-image POVs.
-struct Known {
-    Precision p;
-    const char *map;
-    int x, y, angle, column;
-};
-const Known KNOWN[] = {{Precision::FINE, "HARD.SCN", 3392, 1281, 720, 78},
-                       {Precision::FINE, "HARD.SCN", 1281, 3392, 1080, 161}};
-
 using Param = std::tuple<int, Precision>;
 class Scenes : public ::testing::TestWithParam<Param> {};
 
@@ -69,28 +55,12 @@ TEST_P(Scenes, EveryColumnWithinTolerance)
     const World &w = scene(map);
     Tally kinds[KINDS];
     int reported = 0;
-    long known = 0;
     for (const SceneCase &c : scene_cases(w)) {
-        for (const Known &k : KNOWN)
-            if (k.p == p && map == k.map && k.x == c.x && k.y == c.y && k.angle == c.angle) {
-                Tally one;
-                std::string f = check_view(p, w, c.x, c.y, c.angle, &one);
-                EXPECT_EQ(one.failures, 1) << "known failure changed: " << f;
-                EXPECT_NE(f.find(" col " + std::to_string(k.column) + ":"), std::string::npos) << f;
-                ++known;
-            }
-        bool is_known = std::any_of(std::begin(KNOWN), std::end(KNOWN), [&](const Known &k) {
-            return k.p == p && map == k.map && k.x == c.x && k.y == c.y && k.angle == c.angle;
-        });
-        if (is_known) continue;
         std::string f = check_view(p, w, c.x, c.y, c.angle, &kinds[(int)c.kind]);
         if (!f.empty() && reported++ < 20)
             ADD_FAILURE() << PRECISION_NAMES[(int)p] << " " << map << " /POV:" << c.x << "," << c.y << ","
                           << c.angle / 4.0 << " (" << kind_name(c.kind) << "):" << f.substr(0, 400);
     }
-    EXPECT_EQ(known, std::count_if(std::begin(KNOWN), std::end(KNOWN), [&](const Known &k) {
-                  return k.p == p && map == k.map;
-              }));
     Tally all;
     for (int k = 0; k < KINDS; ++k) {
         all.add(kinds[k]);

@@ -28,6 +28,23 @@ void bad_gen_view(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, V
     if (a == 600 && x == 575) v->slice[77].texcol ^= 1;
 }
 
+// The variants wrong only from x = 575 looking at 600: one column's distance.
+void bad_fine(const WallMaps *w, const FineTables *f, i32 x, i32 y, i32 a, View *v)
+{
+    view_fine(w, f, x, y, a, v);
+    if (a == 600 && x == 575) v->slice[3].distance ^= 1;
+}
+void bad_dda(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, View *v)
+{
+    view_dda(w, t, x, y, a, v);
+    if (a == 600 && x == 575) v->slice[4].distance ^= 1;
+}
+void bad_float(const WallMaps *w, i32 x, i32 y, i32 a, View *v)
+{
+    view_float(w, x, y, a, v);
+    if (a == 600 && x == 575) v->slice[5].distance ^= 1;
+}
+
 // Right columns, wrong farthest everywhere.
 void bad_farthest(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, View *v)
 {
@@ -83,7 +100,7 @@ TEST(Selftest, FullRunFindsOnlyThePlantedError)
     EXPECT_EQ(r.frames, 77u + 6 * 8 + 3 * 27);
     EXPECT_EQ(r.mismatches, 2u); // y = 128 + 1 and 320 + 1, as in CatchesAWrongGenView
     EXPECT_NE(std::string(r.first.c_str()).find("column 77 "), std::string::npos) << r.first.c_str();
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 92160 rays, 206 frames, 2 mismatches\n");
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 368640 rays, 206 frames, 2 mismatches\n");
     EXPECT_EQ(l.e->plan.walls, WallKind::TEXTURED); // the scene's plan again
 }
 
@@ -129,6 +146,24 @@ TEST(Selftest, CatchesAWrongGenView)
     EXPECT_EQ(r.mismatches, 2u); // y = 128 + 1 and 320 + 1
     EXPECT_NE(std::string(r.first.c_str()).find("view 575 "), std::string::npos) << r.first.c_str();
     EXPECT_NE(std::string(r.first.c_str()).find("column 77 "), std::string::npos) << r.first.c_str();
+}
+
+// Each precision variant's GenView is compared too, and named.
+TEST(Selftest, CatchesAWrongVariant)
+{
+    Loaded l;
+    Routines bad = CPP_ROUTINES;
+    bad.gen_fine = bad_fine;
+    bad.gen_dda = bad_dda;
+    bad.gen_float = bad_float;
+    SelftestResult r;
+    selftest_rays(l.e.get(), CPP_ROUTINES, bad, &r);
+    EXPECT_EQ(r.mismatches, 6u); // y = 128 + 1 and 320 + 1, each variant
+    std::string first = r.first.c_str();
+    EXPECT_NE(first.find("fine view 575 "), std::string::npos) << first;
+    EXPECT_NE(first.find("dda view 575 "), std::string::npos) << first;
+    EXPECT_NE(first.find("float view 575 "), std::string::npos) << first;
+    EXPECT_NE(first.find("column 3 "), std::string::npos) << first;
 }
 
 TEST(Selftest, CatchesAWrongFarthest)

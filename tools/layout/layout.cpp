@@ -14,6 +14,7 @@
 #include "render/map.h"
 #include "render/present.h"
 #include "render/tables.h"
+#include "variants/variants.h"
 
 #include <cstddef>
 #include <cstdio>
@@ -174,6 +175,22 @@ int main(int argc, char **argv)
         Struc s("WallMaps", sizeof(WallMaps)); // render/map.h
         FIELD(s, WallMaps, xwall, "xwall[row * 64 + k]");
         FIELD(s, WallMaps, ywall, "ywall[k * 64 + column]");
+    }
+    line("; variants/variants.h");
+    constant("FINE_ANGLES", FINE_ANGLES, "fine's angle units a turn (1/16 degree)");
+    constant("FINE_Q", FINE_Q, "a quadrant of them");
+    line("");
+    {
+        Struc s("FineTables", sizeof(FineTables)); // variants/variants.h, in AUX (/P:fine)
+        FIELD(s, FineTables, tan_q, "fix12_20 tan((k + 1/2) / 16 deg)");
+        FIELD(s, FineTables, sec_q, "fix12_20 1/cos((k + 1/2) / 16 deg)");
+        FIELD(s, FineTables, offset, "i16 column i's ray: 4 * pov + offset[i]");
+        FIELD(s, FineTables, view_cos, "fix2_30 fish-eye correction");
+    }
+    {
+        Struc s("CameraTables", sizeof(CameraTables)); // variants/variants.h, in DGROUP
+        FIELD(s, CameraTables, camera, "fix16_16 tan 30 * (i - 119.5) / 120");
+        FIELD(s, CameraTables, quarter, "i16 nearest 1/4 degree of the column's atan");
     }
     if (failed) return 1;
     for (int i = 1; i < argc; ++i) {
