@@ -4,11 +4,9 @@
 ; (DS); the trig tables (dda) or the fine tables (fine) in FS (AUX).
 ;
 ; Where they differ from the C++ in *how* (never in what):
-;  * dda: the walk is one of four copies (macro DDA_QUAD), one per sign of
-;    the ray's direction, so the map steps and the faces' offsets are
-;    immediates; xwall and ywall share one cell pointer (xwall[row * 64 +
-;    k], ywall[k * 64 + column]: both are map_y * 64 + map_x, plus 1 east or
-;    64 south).  The C++'s test side >= FAR_LIMIT before a boundary is not
+;  * dda: xwall and ywall share one cell pointer (xwall[row * 64 + k],
+;    ywall[k * 64 + column]: both are map_y * 64 + map_x, plus 1 east or
+;    64 south: the faces' offsets are in si and di).  The C++'s test side >= FAR_LIMIT before a boundary is not
 ;    made: the larger direction component is at least 46000 (|dir| = 1, the
 ;    plane at right angles), so that axis's 65 boundaries lie within 65 *
 ;    2^38 / 46000 < 2^29 = FAR_LIMIT and its map border (EDGE) ends the walk
@@ -26,6 +24,7 @@
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View TrigTables WallMaps FineTables CameraTables
 
         PUBLIC  asm_view_dda
+        PUBLIC  asm_view_fine
 
 FAR_LIMIT   EQU 20000000h               ; 8192 units in 16.16: beyond any ray inside the map
 CROSS_LIMIT EQU WORLD*10000h            ; (u32)cross must stay below: 16.16 world units
@@ -41,7 +40,33 @@ units_s         dd ?                    ; dda: 64 - (y & 63), south
 units_n         dd ?                    ; dda: y & 63, north
 delta_x         dd ?                    ; dda: 64 / |rdx| (16.16, capped)
 side_x          dd ?                    ; dda: to the first x boundary
+delta_y         dd ?                    ; dda: 64 / |rdy|
+pov_x16         dd ?                    ; fine: x << 16
+pov_y16         dd ?                    ; fine: y << 16
+angle4          dd ?                    ; fine: 4 * angle
+fine_a          dd ?                    ; fine: the column's ray, 0..FINE_ANGLES-1
+t_val           dd ?                    ; fine: t, the major tangent (12.20, >= 1)
+kx4             dd ?                    ; fine: 4 * kx (tan_q, sec_q index)
+ky4             dd ?                    ; fine: 4 * ky
+cur_base        dd ?                    ; fine, the walk's: the POV's cross coordinate << 16
+cur_bias        dd ?                    ;   -1 toward negative cross, else 0
+cur_dir         dd ?                    ;   +1 or -1: the cross's direction
+minor_q         dd ?                    ;   the minor walk's +-(2^42 / t)
+minor_rest      dd ?                    ;   its first remainder less t
+hx_cross        dd ?                    ; fine: the XZ hit's cross
+hy_cross        dd ?                    ; fine: the YZ hit's cross
+lx              dd ?                    ; fine: the XZ hit's length (16.16)
+fine_units      dd 4 dup (?)            ; fine: to the first boundary west, east, north, south
+fine_map        dw 4 dup (?)            ; fine: &xwall[k] west, east; &ywall[k * 64] north, south
+cur_dk          dw ?                    ; fine, the walk's map step: +-1 (XZ), +-64 (YZ)
+hx_map          dw ?                    ; fine: &xwall[k] of the XZ hit
+hy_map          dw ?                    ; fine: &ywall[k * 64] of the YZ hit
+wall_base       dw ?                    ; fine: w
+offset_ptr      dw ?                    ; fine: &f->offset[i]
+cos_ptr         dw ?                    ; fine: &f->view_cos[i]
 cell0           dw ?                    ; dda: w + (y >> 6) * 64 + (x >> 6)
+x_step          dw ?                    ; dda: map_x's step, +-1
+y_step          dw ?                    ; dda: map_y's, +-64
 cam_ptr         dw ?                    ; &c->camera[i]
 quarter_ptr     dw ?                    ; &c->quarter[i]
 slice_ptr       dw ?                    ; &v->slice[i]
@@ -50,8 +75,51 @@ farthest        dw ?                    ; farthest so far
 view_angle      dw ?                    ; the POV's angle
 pov_x_lo        db ?                    ; x & 255: the texture column's base
 pov_y_lo        db ?                    ; y & 255
+x_reverse       db ?                    ; dda: 63 west (the X wall's texcol reversed), 0 east
+y_reverse       db ?                    ; dda: 63 south, 0 north
+east            db ?                    ; fine: the column faces east (1) or not (0)
+south           db ?                    ; fine: south (1) or not
+hx_face         db ?                    ; fine: the XZ hit's face (0: none)
 
         CODESEG
+
+; ---- both ----------------------------------------------------------------
+
+; si = d = esi (a distance >= 0) clamped to MIN_DISTANCE..MAX_DISTANCE-1.
+PROC    clamp_distance NEAR
+        cmp     esi,MIN_DISTANCE        ; d < MIN_DISTANCE: MIN_DISTANCE
+        jae     short @@min
+        mov     si,MIN_DISTANCE
+@@min:  cmp     esi,MAX_DISTANCE-1      ; d >= MAX_DISTANCE: MAX_DISTANCE - 1
+        jbe     short @@d
+        mov     si,MAX_DISTANCE-1
+@@d:    RET
+ENDP    clamp_distance
+
+; v->slice[i] = {style bl, texcol dl, d si, angle ax, side bh, 0}; farthest
+; = max(farthest, d); ++i.
+PROC    store_slice NEAR
+        mov     di,[slice_ptr]          ; di = &v->slice[i]
+        mov     [di+Slice.style],bl     ; style, texcol, distance, angle
+        mov     [di+Slice.texcol],dl
+        mov     [di+Slice.distance],si
+        mov     [di+Slice.angle],ax
+        mov     [di+Slice.side],bh      ; side, pad 0
+        mov     [byte di+Slice.pad],0
+        cmp     si,[farthest]           ; if (d > farthest) farthest = d
+        jbe     short @@next
+        mov     [farthest],si
+@@next: add     [word slice_ptr],Slice_size ; ++i
+        RET
+ENDP    store_slice
+
+; v->farthest = farthest (slice_ptr = &v->slice[VIEW_W] = &v->farthest).
+PROC    store_farthest NEAR
+        movzx   edx,[word farthest]     ; v->farthest = farthest
+        mov     bx,[slice_ptr]
+        mov     [bx],edx
+        RET
+ENDP    store_farthest
 
 ; ---- dda ---------------------------------------------------------------
 
@@ -77,56 +145,6 @@ PROC    dda_axis NEAR
         RET
 ENDP    dda_axis
 
-; One direction's walk and hit: %1 = east (rdx > 0), %2 = south (rdy > 0).
-; In: esi = side_x, edi = side_y, ecx = delta_x, edx = delta_y.
-%macro DDA_QUAD 2
-dda_quad%1%2:
-        mov     bx,[cell0]              ; bx = &xwall[map_y * 64 + map_x]
-        xor     al,al                   ; f = 0
-        cmp     esi,edi                 ; side_x < side_y: an x boundary first
-        jge     short %%y
-; register map of the walk:
-;   esi = side_x    edi = side_y    ecx = delta_x    edx = delta_y (16.16 units)
-;   ds:bx = w + map_y * 64 + map_x    al = face (0 until one is met)
-%%x:    or      al,[bx+%1]              ; f = xwall[map_y * 64 + map_x + east]
-        jnz     short %%xhit
-        add     bx,(%1*2-1)             ; map_x += east ? 1 : -1
-        add     esi,ecx                 ; side_x += delta_x
-        cmp     esi,edi                 ; side_x < side_y: the next x boundary
-        jl      %%x
-%%y:    or      al,[bx+WallMaps.ywall+%2*MAP_CELLS] ; f = ywall[(map_y + south) * 64 + map_x]
-        jnz     short %%yhit
-        add     bx,(%2*128-64)          ; map_y += south ? 1 : -1
-        add     edi,edx                 ; side_y += delta_y
-        cmp     esi,edi                 ; side_x >= side_y: the next y boundary
-        jge     %%y
-        jmp     %%x
-%%xhit: cmp     al,EDGE                 ; the map border: nothing
-        je      dda_void
-        mov     bl,al                   ; bl = style, bh = side 0 (X wall)
-        xor     bh,bh
-        mov     eax,[ray_dy]            ; edx = (perp * rdy) >> 32
-        imul    esi
-        add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
-        and     dl,TEX-1
-IF %1 = 0
-        xor     dl,TEX-1                ; west: col = 63 - col
-ENDIF
-        jmp     dda_emit                ; perp = side_x (esi)
-%%yhit: cmp     al,EDGE                 ; the map border: nothing
-        je      dda_void
-        mov     bl,al                   ; bl = style, bh = side 1 (Y wall)
-        mov     bh,1
-        mov     esi,edi                 ; perp = side_y
-        mov     eax,[ray_dx]            ; edx = (perp * rdx) >> 32
-        imul    esi
-        add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
-        and     dl,TEX-1
-IF %2
-        xor     dl,TEX-1                ; south: col = 63 - col
-ENDIF
-        jmp     dda_emit
-%endmacro
 
 ; extern "C" void asm_view_dda(const WallMaps *w, const TrigTables AUX *t,
 ;                              const CameraTables *c, i32 x, i32 y,
@@ -215,23 +233,72 @@ dda_column:
         cmp     [dword ray_dy],0
         jle     short @@n
         mov     edi,[units_s]
-@@n:    call    dda_axis                ; edx = delta_y, edi = side_y
-        mov     edx,ecx
-        mov     ecx,[delta_x]           ; ecx = delta_x, esi = side_x
-        mov     esi,[side_x]
-        cmp     [dword ray_dx],0        ; jump to the direction's walk
-        jle     short @@west
+@@n:    call    dda_axis                ; edx = side_y, delta_y
+        mov     edx,edi
+        mov     [delta_y],ecx
+        mov     ecx,[side_x]            ; ecx = side_x
+        mov     si,1                    ; east: si = 1 (xwall[.. + 1]), step +1, texcol as is
+        mov     [x_step],si
+        mov     [byte x_reverse],0
+        cmp     [dword ray_dx],0
+        jg      short @@e
+        xor     si,si                   ; west: si = 0, step -1, texcol reversed
+        mov     [word x_step],-1
+        mov     [byte x_reverse],TEX-1
+@@e:    mov     di,WallMaps.ywall+MAP_CELLS ; south: di = ywall + 64, step +64, texcol reversed
+        mov     [word y_step],MAP_CELLS
+        mov     [byte y_reverse],TEX-1
         cmp     [dword ray_dy],0
-        jg      dda_quad11
-        jmp     dda_quad10
-@@west: cmp     [dword ray_dy],0
-        jg      dda_quad01
-        jmp     dda_quad00
+        jg      short @@s
+        mov     di,WallMaps.ywall       ; north: di = ywall, step -64, texcol as is
+        mov     [word y_step],-MAP_CELLS
+        mov     [byte y_reverse],0
+@@s:    mov     bx,[cell0]              ; bx = &xwall[map_y * 64 + map_x]
+        xor     al,al                   ; f = 0
+        cmp     ecx,edx                 ; side_x < side_y: an x boundary first
+        jge     short @@y
+; register map of the walk:
+;   ecx = side_x    edx = side_y (16.16 units)    ds:bx = w + map_y * 64 + map_x
+;   si = east (the x face's offset)    di = ywall + south * 64    al = face (0 until one)
+@@x:    or      al,[bx+si]              ; f = xwall[map_y * 64 + map_x + east]
+        jnz     short dda_xhit
+        add     bx,[x_step]             ; map_x += east ? 1 : -1
+        add     ecx,[delta_x]           ; side_x += delta_x
+        cmp     ecx,edx                 ; side_x < side_y: the next x boundary
+        jl      @@x
+@@y:    or      al,[bx+di]              ; f = ywall[(map_y + south) * 64 + map_x]
+        jnz     short dda_yhit
+        add     bx,[y_step]             ; map_y += south ? 1 : -1
+        add     edx,[delta_y]           ; side_y += delta_y
+        cmp     ecx,edx                 ; side_x >= side_y: the next y boundary
+        jge     @@y
+        jmp     @@x
 
-        DDA_QUAD 1,1                    ; east, south
-        DDA_QUAD 1,0                    ; east, north
-        DDA_QUAD 0,1                    ; west, south
-        DDA_QUAD 0,0                    ; west, north
+; the hits: al = face (EDGE: nothing), ecx = side_x, edx = side_y
+dda_xhit:
+        cmp     al,EDGE                 ; the map border: nothing
+        je      short dda_void
+        mov     bl,al                   ; bl = style, bh = side 0 (X wall)
+        xor     bh,bh
+        mov     esi,ecx                 ; perp = side_x
+        mov     eax,[ray_dy]            ; edx = (perp * rdy) >> 32
+        imul    esi
+        add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
+        and     dl,TEX-1
+        xor     dl,[x_reverse]          ; west: col = 63 - col
+        jmp     short dda_emit
+dda_yhit:
+        cmp     al,EDGE                 ; the map border: nothing
+        je      short dda_void
+        mov     bl,al                   ; bl = style, bh = side 1 (Y wall)
+        mov     bh,1
+        mov     esi,edx                 ; perp = side_y
+        mov     eax,[ray_dx]            ; edx = (perp * rdx) >> 32
+        imul    esi
+        add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
+        and     dl,TEX-1
+        xor     dl,[y_reverse]          ; south: col = 63 - col
+        jmp     short dda_emit
 
 ; nothing hit: style 0, texcol 0, side 0, d = MAX_DISTANCE - 1
 dda_void:
@@ -242,42 +309,372 @@ dda_void:
 ; the column's end (finish_column): bl = style, dl = texcol, bh = side,
 ; esi = perp (16.16)
 dda_emit:
-        add     esi,8000h               ; d = (perp + 0x8000) >> 16
+        add     esi,8000h               ; d = (perp + 0x8000) >> 16, clamped
         shr     esi,16
-        cmp     si,MIN_DISTANCE         ; d < MIN_DISTANCE: MIN_DISTANCE
-        jae     short @@min
-        mov     si,MIN_DISTANCE
-@@min:  cmp     si,MAX_DISTANCE-1       ; d >= MAX_DISTANCE: MAX_DISTANCE - 1
-        jbe     short dda_store
-        mov     si,MAX_DISTANCE-1
+        call    clamp_distance
 dda_store:
-        mov     di,[slice_ptr]          ; di = &v->slice[i]
-        mov     [di+Slice.style],bl     ; style, texcol, distance
-        mov     [di+Slice.texcol],dl
-        mov     [di+Slice.distance],si
-        mov     [di+Slice.side],bh      ; side, pad 0
-        mov     [byte di+Slice.pad],0
-        mov     bx,[quarter_ptr]        ; qa = angle + c->quarter[i], wrapped to 0..ANGLES-1
-        mov     ax,[bx]
+        mov     di,[quarter_ptr]        ; qa = angle + c->quarter[i], wrapped to 0..ANGLES-1
+        mov     ax,[di]
         add     ax,[view_angle]
         jns     short @@pos
         add     ax,ANGLES
 @@pos:  cmp     ax,ANGLES
         jl      short @@qa
         sub     ax,ANGLES
-@@qa:   mov     [di+Slice.angle],ax
-        cmp     si,[farthest]           ; if (d > farthest) farthest = d
-        jbe     short @@next
-        mov     [farthest],si
-@@next: add     [word slice_ptr],Slice_size ; ++i
-        add     [word cam_ptr],4
+@@qa:   call    store_slice
+        add     [word cam_ptr],4        ; ++i
         add     [word quarter_ptr],2
         dec     [word columns_left]
         jnz     dda_column
-        movzx   edx,[word farthest]     ; v->farthest = farthest
-        mov     bx,[slice_ptr]          ; bx = &v->slice[VIEW_W] = &v->farthest
-        mov     [bx],edx
+        call    store_farthest
         RET
 ENDP    asm_view_dda
+
+; ---- fine --------------------------------------------------------------
+
+; The walk's constants for an XZ (%1 = 0) or YZ (%1 = 1) walk: cur_base,
+; cur_bias, cur_dir, cur_dk; eax = units to the first boundary, di = its
+; map pointer.
+%macro FINE_SET 1
+PROC    fine_set%1 NEAR
+IF %1 = 0
+        movzx   ebx,[byte south]        ; the cross (y) runs forward when south
+        mov     eax,[pov_y16]           ; base = y << 16
+ELSE
+        movzx   ebx,[byte east]         ; the cross (x) runs forward when east
+        mov     eax,[pov_x16]           ; base = x << 16
+ENDIF
+        mov     [cur_base],eax
+        lea     eax,[ebx-1]             ; bias = forward ? 0 : -1
+        mov     [cur_bias],eax
+        lea     eax,[ebx*2-1]           ; dir = forward ? 1 : -1
+        mov     [cur_dir],eax
+IF %1 = 0
+        movzx   ebx,[byte east]         ; the boundaries run east or west
+        lea     eax,[ebx*2-1]           ; dk = east ? 1 : -1
+ELSE
+        movzx   ebx,[byte south]        ; the boundaries run south or north
+        mov     eax,ebx                 ; dk = south ? 64 : -64
+        shl     eax,7
+        sub     eax,MAP_CELLS
+        add     bl,2                    ; north, south: entries 2, 3
+ENDIF
+        mov     [cur_dk],ax
+        mov     eax,[fine_units+ebx*4]  ; eax = units, di = &map[k] of the first boundary
+        mov     di,[fine_map+ebx*2]
+        RET
+ENDP    fine_set%1
+%endmacro
+        FINE_SET 0
+        FINE_SET 1
+
+; A walk's end: al = the face met (EDGE: nothing); the hit's cross = cross
+; - bias.  Returns from the walk.
+fine_hit:
+        cmp     al,EDGE                 ; EDGE: nothing
+        je      short fine_none
+        sub     esi,[cur_bias]          ; the hit's cross = cross - bias
+        RET
+fine_none:
+        xor     al,al                   ; f = 0
+        RET
+
+; The walk's line offset bx from the cross esi (inside the map): XZ (%1 =
+; 0) (cross >> 22) * 64, YZ (cross >> 22).
+%macro FINE_LINE 1
+IF %1 = 0
+        shld    ebx,esi,16              ; bx = cross >> 16
+        and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
+ELSE
+        shld    ebx,esi,10              ; bx low 10 bits = cross >> 22
+        and     bx,MAP_CELLS-1          ; bx = cross >> 22
+ENDIF
+%endmacro
+
+; The major walk (major_walk) of an XZ (%1 = 0) or YZ (%1 = 1) ray:
+; returns al = face (0: none), esi = its cross, di = its boundary.
+%macro FINE_MAJOR 1
+PROC    fine_major%1 NEAR
+        call    fine_set%1              ; the walk's constants, eax = units, di
+        mul     [dword t_val]           ; edx:eax = units * t
+        shrd    eax,edx,4               ; partial = (units * t) >> 4
+        shr     edx,4                   ;   (>= 2^32 or > FAR_LIMIT: FAR_LIMIT)
+        jnz     short @@cap
+        cmp     eax,FAR_LIMIT
+        jbe     short @@part
+@@cap:  mov     eax,FAR_LIMIT
+@@part: mov     edx,[t_val]             ; step = min(t << 2, FAR_LIMIT)
+        cmp     edx,FAR_LIMIT/4
+        jb      short @@step
+        mov     edx,FAR_LIMIT/4
+@@step: shl     edx,2
+        cmp     [dword cur_dir],0       ; backward: -partial, -step
+        jg      short @@fwd
+        neg     eax
+        neg     edx
+@@fwd:  add     eax,[cur_base]          ; cross = base +- partial + bias
+        add     eax,[cur_bias]
+        mov     esi,eax
+; register map of the walk:
+;   esi = cross (16.16)    edx = +-step    ds:di = &map[k]    bx = line offset    al = face
+@@walk: cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): nothing
+        jae     fine_none
+        FINE_LINE %1
+        mov     al,[bx+di]              ; f = map[line + k]
+        test    al,al
+        jnz     fine_hit
+        add     di,[cur_dk]             ; k += dk
+        add     esi,edx                 ; cross +-= step
+        jmp     @@walk
+ENDP    fine_major%1
+%endmacro
+
+; The minor walk (minor_walk), as FINE_MAJOR.
+%macro FINE_MINOR 1
+PROC    fine_minor%1 NEAR
+        call    fine_set%1              ; the walk's constants, eax = units, di
+        mov     edx,eax                 ; edx:eax = units << 36
+        shl     edx,4
+        xor     eax,eax
+        div     [dword t_val]           ; first = (units << 36) / t (< 2^23: t >= 2^20)
+        sub     edx,[t_val]             ; rest - t
+        mov     [minor_rest],edx
+        mov     esi,eax                 ; esi = first.q
+        mov     edx,400h                ; per = 2^42 / t
+        xor     eax,eax
+        div     [dword t_val]
+        mov     ecx,edx                 ; ecx = per.r
+        cmp     [dword cur_dir],0       ; backward: -first.q, -per.q
+        jg      short @@fwd
+        neg     eax
+        neg     esi
+@@fwd:  mov     [minor_q],eax           ; minor_q = +-per.q
+        add     esi,[cur_base]          ; cross = base +- first.q + bias
+        add     esi,[cur_bias]
+        mov     edx,[minor_rest]        ; edx = rest - t
+; register map of the walk:
+;   esi = cross (16.16)    edx = rest - t (the carry of + r: rest + r >= t)
+;   ecx = per.r    ds:di = &map[k]    bx = line offset    al = face
+@@walk: cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): nothing
+        jae     fine_none
+        FINE_LINE %1
+        mov     al,[bx+di]              ; f = map[line + k]
+        test    al,al
+        jnz     fine_hit
+        add     di,[cur_dk]             ; k += dk
+        add     edx,ecx                 ; rest += per.r; carry: rest >= t
+        jnc     short @@nc
+        sub     edx,[t_val]             ;   rest -= t (kept less t)
+        add     esi,[cur_dir]           ;   cross +-= 1
+@@nc:   add     esi,[minor_q]           ; cross +-= per.q
+        jmp     @@walk
+ENDP    fine_minor%1
+%endmacro
+
+        FINE_MAJOR 0
+        FINE_MAJOR 1
+        FINE_MINOR 0
+        FINE_MINOR 1
+
+; eax = fine_length = min((|along - pov| * sec + 8) >> 4, 0x7FFFFFFF) for
+; eax = along - pov (signed), ebx = &sec_q[k] (FS).
+PROC    fine_length NEAR
+        cdq                             ; eax = |along - pov|
+        xor     eax,edx
+        sub     eax,edx
+        mul     [dword fs:bx]           ; edx:eax = that * sec
+        add     eax,8                   ; + 8
+        adc     edx,0
+        shrd    eax,edx,4               ; >> 4
+        shr     edx,4                   ; >= 2^31: 0x7FFFFFFF
+        jnz     short @@cap
+        test    eax,eax
+        jns     short @@l
+@@cap:  mov     eax,7FFFFFFFh
+@@l:    RET
+ENDP    fine_length
+
+; extern "C" void asm_view_fine(const WallMaps *w, const FineTables AUX *f,
+;                               i32 x, i32 y, i32 angle, View *v)
+; The POV is inside the map, 0 <= x, y < 4096.
+PROC    asm_view_fine w:word, f:word, x:dword, y:dword, angle:dword, v:word
+        USES    ebp, ebx, esi, edi
+        mov     bp,[f]                  ; fs:bp = f
+        mov     ax,bp                   ; offset_ptr = &f->offset[0]
+        add     ax,FineTables.offset
+        mov     [offset_ptr],ax
+        add     ax,FineTables.view_cos-FineTables.offset ; cos_ptr = &f->view_cos[0]
+        mov     [cos_ptr],ax
+        mov     eax,[angle]             ; angle4 = 4 * angle
+        shl     eax,2
+        mov     [angle4],eax
+        mov     bx,[w]                  ; wall_base = w
+        mov     [wall_base],bx
+        mov     eax,[x]                 ; pov_x16 = x << 16
+        mov     ecx,eax
+        shl     eax,16
+        mov     [pov_x16],eax
+        mov     eax,ecx                 ; west: units = x & 63, &xwall[x >> 6]
+        and     eax,CELL-1
+        mov     [fine_units],eax
+        neg     eax                     ; east: units = 64 - (x & 63), &xwall[(x >> 6) + 1]
+        add     eax,CELL
+        mov     [fine_units+4],eax
+        shr     cx,6
+        add     cx,bx
+        mov     [fine_map],cx
+        inc     cx
+        mov     [fine_map+2],cx
+        mov     eax,[y]                 ; pov_y16 = y << 16
+        mov     ecx,eax
+        shl     eax,16
+        mov     [pov_y16],eax
+        mov     eax,ecx                 ; north: units = y & 63, &ywall[y & ~63]
+        and     eax,CELL-1
+        mov     [fine_units+8],eax
+        neg     eax                     ; south: units = 64 - (y & 63), &ywall[(y & ~63) + 64]
+        add     eax,CELL
+        mov     [fine_units+12],eax
+        and     cx,-CELL
+        add     cx,bx
+        add     cx,WallMaps.ywall
+        mov     [fine_map+4],cx
+        add     cx,MAP_CELLS
+        mov     [fine_map+6],cx
+        mov     ax,[v]                  ; slice_ptr = &v->slice[0]
+        mov     [slice_ptr],ax
+        mov     [word farthest],0       ; farthest = 0
+        mov     [word columns_left],VIEW_W
+; each column: its ray, the major then the minor walk, the nearer hit
+fine_column:
+        mov     si,[offset_ptr]         ; a = 4 * angle + f->offset[i], wrapped to 0..FINE_ANGLES-1
+        movsx   eax,[word fs:si]
+        add     eax,[angle4]
+        jns     short @@a0
+        add     eax,FINE_ANGLES
+@@a0:   cmp     eax,FINE_ANGLES
+        jl      short @@a1
+        sub     eax,FINE_ANGLES
+@@a1:   mov     [fine_a],eax
+        cdq                             ; eax = quadrant, edx = k
+        mov     ecx,FINE_Q
+        div     ecx
+        cmp     al,1                    ; south = quadrant <= 1
+        setbe   [south]
+        setbe   cl                      ; east = quadrant 0 or 3 = odd quadrant xor south
+        xor     cl,al
+        and     cl,1
+        mov     [east],cl
+        test    al,1                    ; kx = quadrant odd ? FINE_Q - 1 - k : k
+        jz      short @@kx
+        neg     edx
+        add     edx,FINE_Q-1
+@@kx:   lea     eax,[edx*4]             ; kx4 = 4 kx, ky4 = 4 (FINE_Q - 1 - kx)
+        mov     [kx4],eax
+        neg     eax
+        add     eax,(FINE_Q-1)*4
+        mov     [ky4],eax
+        cmp     edx,FINE_Q/2            ; kx >= FINE_Q / 2: XZ is the major walk
+        jb      short @@yz
+        mov     si,[word kx4]           ; t = tan_q[kx]
+        mov     eax,[fs:bp+si+FineTables.tan_q]
+        mov     [t_val],eax
+        call    fine_major0             ; hx = major XZ
+        mov     [hx_face],al
+        mov     [hx_cross],esi
+        mov     [hx_map],di
+        call    fine_minor1             ; hy = minor YZ
+        jmp     short @@both
+@@yz:   mov     si,[word ky4]           ; t = tan_q[ky]
+        mov     eax,[fs:bp+si+FineTables.tan_q]
+        mov     [t_val],eax
+        call    fine_major1             ; hy = major YZ
+        mov     [hy_cross],esi          ; keep hy: face, cross, boundary
+        mov     [hy_map],di
+        push    ax
+        call    fine_minor0             ; hx = minor XZ
+        mov     [hx_face],al
+        mov     [hx_cross],esi
+        mov     [hx_map],di
+        pop     ax
+        mov     esi,[hy_cross]
+        mov     di,[hy_map]
+@@both: mov     [hy_cross],esi          ; hy: cl = face, hy_cross, hy_map
+        mov     [hy_map],di
+        mov     cl,al
+; the lengths lx, ly (0xFFFFFFFF: no hit); the nearer wins, ties to XZ
+        mov     [dword lx],-1           ; lx = no hit
+        cmp     [byte hx_face],0
+        je      short @@nolx
+        movzx   eax,[word hx_map]            ; along - x = 64 * (&xwall[k] - w) - x
+        sub     ax,[wall_base]
+        shl     eax,6
+        sub     eax,[x]
+        mov     si,[word kx4]           ; lx = fine_length(.., sec_q[kx])
+        lea     bx,[bp+si+FineTables.sec_q]
+        call    fine_length
+        mov     [lx],eax
+@@nolx: mov     edi,-1                  ; edi = ly = no hit
+        test    cl,cl
+        jz      short @@noly
+        movzx   eax,[word hy_map]            ; along - y = &ywall[k * 64] - (w + ywall) - y
+        sub     ax,[wall_base]
+        sub     ax,WallMaps.ywall
+        sub     eax,[y]
+        mov     si,[word ky4]           ; ly = fine_length(.., sec_q[ky])
+        lea     bx,[bp+si+FineTables.sec_q]
+        call    fine_length
+        mov     edi,eax
+@@noly: mov     bl,[hx_face]            ; hx and lx <= ly: XZ wins
+        test    bl,bl
+        jz      short @@hy
+        mov     eax,[lx]
+        cmp     eax,edi
+        ja      short @@hy
+        mov     dl,[byte hx_cross+2]    ; col = (cross >> 16) & 63, east ? col : 63 - col
+        and     dl,TEX-1
+        cmp     [byte east],0
+        jne     short @@xcol
+        xor     dl,TEX-1
+@@xcol: xor     bh,bh                   ; side 0
+        jmp     short @@perp
+@@hy:   mov     bl,cl                   ; hy: YZ wins
+        test    bl,bl
+        jz      short @@void
+        mov     eax,edi                 ; len = ly
+        mov     dl,[byte hy_cross+2]    ; col = (cross >> 16) & 63, south ? 63 - col : col
+        and     dl,TEX-1
+        cmp     [byte south],0
+        je      short @@ycol
+        xor     dl,TEX-1
+@@ycol: mov     bh,1                    ; side 1
+@@perp: mov     ch,dl                   ; ch = col (the multiply takes edx)
+        mov     si,[cos_ptr]            ; d = ((u64)len * view_cos[i] + 2^45) >> 46, clamped
+        mul     [dword fs:si]
+        add     edx,2000h
+        shr     edx,14
+        mov     esi,edx
+        mov     dl,ch                   ; dl = col
+        call    clamp_distance
+        jmp     short @@angle
+@@void: xor     bx,bx                   ; nothing: style 0, side 0, texcol 0, d = MAX_DISTANCE - 1
+        xor     dl,dl
+        mov     si,MAX_DISTANCE-1
+@@angle:
+        mov     eax,[fine_a]            ; angle = ((a + 2) >> 2) % ANGLES
+        add     eax,2
+        shr     eax,2
+        cmp     ax,ANGLES
+        jb      short @@store
+        xor     ax,ax
+@@store:
+        call    store_slice
+        add     [word offset_ptr],2     ; ++i
+        add     [word cos_ptr],4
+        dec     [word columns_left]
+        jnz     fine_column
+        call    store_farthest
+        RET
+ENDP    asm_view_fine
 
         END

@@ -25,6 +25,7 @@ extern volatile u32 timer_ticks;
 // asm/cast.asm, asm/draw.asm, asm/present.asm: the inner loops
 void asm_gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
 // asm/variants.asm: the precision variants' GenViews
+void asm_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
 void asm_view_dda(const WallMaps *w, const TrigTables AUX *t, const CameraTables *c, i32 x, i32 y, i32 angle, View *v);
 void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
 void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);

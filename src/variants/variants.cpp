@@ -184,16 +184,17 @@ struct Cross {
     fix16_16 step(fix16_16 cross, i32 by) const { return forward ? cross + by : cross - by; }
 };
 
-template <int LINE_STRIDE, int BOUNDARY_STRIDE>
-u8 face_at(const u8 *map, i32 k, fix16_16 cross)
-{
-    return map[(cross >> 22) * LINE_STRIDE + k * BOUNDARY_STRIDE];
-}
+// One boundary map: xwall (line stride MAP_CELLS, boundary stride 1) or
+// ywall (1, MAP_CELLS); strides at run time keep RAYCASTR.EXE's code small.
+struct BoundaryMap {
+    const u8 *map;
+    i32 line_stride, boundary_stride;
+    u8 at(i32 k, fix16_16 cross) const { return map[(cross >> 22) * line_stride + k * boundary_stride]; }
+};
 
 // The major walk: cross offset floor(a * t / 16) at a units along, 4 t
 // more per boundary, both capped at FAR_LIMIT (already out of the map).
-template <int LINE_STRIDE, int BOUNDARY_STRIDE>
-FineAxis major_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20 t)
+[[gnu::noinline]] FineAxis major_walk(const BoundaryMap &m, i32 p, const Cross &c, bool forward, fix12_20 t)
 {
     i32 along = (p & ~(CELL - 1)) + (forward ? CELL : 0);
     i64 partial = ((i64)abs32(along - p) * t) >> 4;
@@ -202,7 +203,7 @@ FineAxis major_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20
     fix16_16 cross = c.at((i32)(partial > FAR_LIMIT ? FAR_LIMIT : partial));
     for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
         if ((u32)cross >= CROSS_LIMIT) break;
-        u8 f = face_at<LINE_STRIDE, BOUNDARY_STRIDE>(map, k, cross);
+        u8 f = m.at(k, cross);
         if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
         cross = c.step(cross, step);
     }
@@ -212,8 +213,7 @@ FineAxis major_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20
 // The minor walk: cross offset floor(b * 2^36 / t) at b units along (t >=
 // 2^20: at most 2^22), 2^42 / t more per boundary, quotient and remainder
 // carried exactly.
-template <int LINE_STRIDE, int BOUNDARY_STRIDE>
-FineAxis minor_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20 t)
+[[gnu::noinline]] FineAxis minor_walk(const BoundaryMap &m, i32 p, const Cross &c, bool forward, fix12_20 t)
 {
     i32 along = (p & ~(CELL - 1)) + (forward ? CELL : 0);
     DivMod first = divmod_64_32((u64)abs32(along - p) << 36, (u32)t);
@@ -222,7 +222,7 @@ FineAxis minor_walk(const u8 *map, i32 p, const Cross &c, bool forward, fix12_20
     u32 rest = first.r;
     for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
         if ((u32)cross >= CROSS_LIMIT) break;
-        u8 f = face_at<LINE_STRIDE, BOUNDARY_STRIDE>(map, k, cross);
+        u8 f = m.at(k, cross);
         if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
         rest += per.r;
         bool carry = rest >= (u32)t;
@@ -251,12 +251,13 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
         i32 kx = (quadrant & 1) ? FINE_Q - 1 - k : k, ky = FINE_Q - 1 - kx;
         Cross cy{y << 16, south ? 0 : -1, south}, cx{x << 16, east ? 0 : -1, east};
         FineAxis hx, hy;
+        BoundaryMap xm{w->xwall, MAP_CELLS, 1}, ym{w->ywall, 1, MAP_CELLS};
         if (kx >= FINE_Q / 2) { // steep: XZ is the major walk, tan_q[kx] >= 1
-            hx = major_walk<MAP_CELLS, 1>(w->xwall, x, cy, east, f->tan_q[kx]);
-            hy = minor_walk<1, MAP_CELLS>(w->ywall, y, cx, south, f->tan_q[kx]);
+            hx = major_walk(xm, x, cy, east, f->tan_q[kx]);
+            hy = minor_walk(ym, y, cx, south, f->tan_q[kx]);
         } else {
-            hy = major_walk<1, MAP_CELLS>(w->ywall, y, cx, south, f->tan_q[ky]);
-            hx = minor_walk<MAP_CELLS, 1>(w->xwall, x, cy, east, f->tan_q[ky]);
+            hy = major_walk(ym, y, cx, south, f->tan_q[ky]);
+            hx = minor_walk(xm, x, cy, east, f->tan_q[ky]);
         }
         u32 lx = hx.face ? fine_length(hx.along, x, f->sec_q[kx]) : 0xFFFFFFFF;
         u32 ly = hy.face ? fine_length(hy.along, y, f->sec_q[ky]) : 0xFFFFFFFF;

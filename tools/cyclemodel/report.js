@@ -4,6 +4,8 @@
 //   node tools/cyclemodel/report.js --scene 'DATA\DEMOLIT.SCN' [--windows ...]
 //     (one scene, the asm path only: prints the modelled f/s and stage ms per
 //     machine, writes --json, leaves --out alone; docs/effects.md's figures)
+//   node tools/cyclemodel/report.js [--scene ...] --args '/P:dda [/C]'
+//     (the same for /BENCH with those switches: docs/accuracy.md's figures)
 // Traces RAYCASTR.EXE /BENCH (asm) and /BENCH /C under dosbox-debug: the
 // start-up (entry to the first frame) once, and `frames` whole frames after
 // each skip in --windows (spread over the 678-frame walk); models them on
@@ -153,13 +155,14 @@ async function main() {
     frames: { type: "string", default: "3" },
     "no-dosboxx": { type: "boolean", default: false },
     scene: { type: "string" },
+    args: { type: "string" },
   } });
   if (!haveDosboxDebug()) throw new Error("needs dosbox-debug and tmux (tools/dev.sh installs them)");
   const map = readMapFile(o.map);
   const { roots } = findRoots(map);
   for (const st of Object.keys(STAGE_ROOTS)) if (![...roots.values()].includes(st)) throw new Error(`no root routine for stage ${st} in ${o.map}`);
   const t0 = Date.now();
-  if (o.scene) return sceneOnly(o, map, t0);
+  if (o.scene || o.args) return sceneOnly(o, map, t0);
   // Two jobs at a time (two cores): the traces in one chain, DOSBox-X in the other.
   const traces = (async () => {
     const runs = {};
@@ -223,9 +226,9 @@ ${costTable()}
   console.log(section);
 }
 
-// --scene: `scene /BENCH` (asm) only, traced over the same windows.
+// --scene, --args: `[scene] /BENCH [args]` only, traced over the same windows.
 async function sceneOnly(o, map, t0) {
-  const args = `${o.scene} /BENCH`;
+  const args = [o.scene, "/BENCH", o.args].filter(Boolean).join(" ");
   const run = await traceWindows(o, map, args);
   const s = run.summary(run.marks);
   const out = { scene: o.scene, exe: o.exe, frames: run.marks, machines: {} };
