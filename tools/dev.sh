@@ -7,7 +7,7 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=$ROOT/build
 HARNESS=$ROOT/tools/harness
 
-DEBS=(cmake clang clang-format nasm binutils dosbox dosbox-debug tmux googletest libgtest-dev libpng-dev xvfb xdotool zip chromium)
+DEBS=(cmake clang clang-format nasm binutils dosbox dosbox-debug tmux googletest libgtest-dev libpng-dev xvfb xdotool zip chromium gnuplot-nox)
 
 # apt only when something is missing, so a ready machine needs no network.
 install_missing() {

@@ -50,6 +50,8 @@ void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 }
 } // namespace
 
+// float has no asm (docs/accuracy.md: bit-exact x87 would copy clang's
+// spills, and the code segment has no room): its C++ serves both sets.
 const Routines FAST_ROUTINES = {
-    asm_gen_view,           view_fine, dda_asm,          view_float,
-    asm_fill_floor_ceiling, asm_blit,  asm_present_view, {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};
+    asm_gen_view,           asm_view_fine, dda_asm,          view_float,
+    asm_fill_floor_ceiling, asm_blit,      asm_present_view, {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};

@@ -1,10 +1,13 @@
 #!/usr/bin/env node
 // report.js -- regenerates docs/accuracy.md and docs/accuracy/*.png:
 //   1. build/tools/accuracy/accuracy data  (errors against the exact grid intersection)
-//   2. RAYCASTR.EXE /BENCH /FRAMES:N /P:name in DOSBox-X at cycles=fixed 3000, per variant
+//   2. RAYCASTR.EXE /BENCH /FRAMES:N /P:name and /P:name /C in DOSBox-X at
+//      cycles=fixed 3000, per variant; the same two on the 386SX-20 cycle
+//      model (tools/cyclemodel/report.js --args)
 //   3. raycastr-host /SHOT of the crop frame per variant; error columns marked in red
-//   4. the error-vs-frames/s plot (drawn here, pngjs)
+//   4. the error-against-f/s plots (gnuplot, pngcairo)
 // usage: node tools/accuracy/report.js [--build DIR] [--frames N] [--no-bench]
+//   --no-bench: the f/s of docs/accuracy/bench.json (the last measured)
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -14,7 +17,7 @@ const harness = require(path.join(root, "tools/harness/lib"));
 
 const arg = (name, dflt) => { const i = process.argv.indexOf(name); return i > 0 ? process.argv[i + 1] : dflt; };
 const build = path.resolve(arg("--build", path.join(root, "build")));
-const frames = +arg("--frames", "120");
+const frames = +arg("--frames", "0"); // 0: the whole /BENCH walk (678 frames), as the cycle model traces
 const VARIANTS = ["seed", "fine", "dda", "float"];
 const outDir = path.join(root, "docs/accuracy");
 fs.mkdirSync(outDir, { recursive: true });
@@ -25,13 +28,24 @@ const acc = JSON.parse(execFileSync(path.join(build, "tools/accuracy/accuracy"),
 const [fx, fy, fdeg] = acc.frame;
 
 // ---- 2. bench ---------------------------------------------------------------
-async function bench(v) {
+// One variant on one path ("asm": the default, "C++": /C) on both meters.
+// float has no asm (docs/accuracy.md says why): /P:float is its C++ either way.
+const PATHS = { asm: "", "C++": " /C" };
+const paths = (v) => Object.entries(PATHS).filter(([p]) => v !== "float" || p === "C++");
+async function bench(v, sw) {
   const r = await harness.run({ exe: path.join(build, "RAYCASTR.EXE"), data: path.join(build, "data"),
-    args: `/BENCH /FRAMES:${frames} /P:${v}`, cycles: "fixed 3000", timeoutMs: 600000 });
+    args: `/BENCH${frames ? ` /FRAMES:${frames}` : ""} /P:${v}${sw}`, cycles: "fixed 3000", timeoutMs: 600000 });
   const fps = /^Frame rate: +(\d+\.\d\d) f\/s$/m.exec(r.lines.join("\n"));
   const cast = /^ +Cast: +(\d+\.\d\d) ms\/frame/m.exec(r.lines.join("\n"));
-  if (!fps || !cast) throw new Error(`${v}: no report: ${r.lines.join(" | ")}`);
+  if (!fps || !cast) throw new Error(`${v}${sw}: no report: ${r.lines.join(" | ")}`);
   return { fps: +fps[1], cast: +cast[1] };
+}
+function model(v, sw) {
+  const json = path.join(build, `accuracy_model_${v}${sw.replace(/\W/g, "")}.json`);
+  execFileSync("node", [path.join(root, "tools/cyclemodel/report.js"), "--exe", path.join(build, "RAYCASTR.EXE"),
+    "--data", path.join(build, "data"), "--map", path.join(build, "dos/RAYCASTR.EXE.map"), "--args", `/P:${v}${sw}`, "--json", json],
+  { stdio: ["ignore", "ignore", "inherit"] });
+  return +JSON.parse(fs.readFileSync(json)).machines["386SX-20"].fps.toFixed(2);
 }
 
 // ---- 3. crops ---------------------------------------------------------------
@@ -60,68 +74,77 @@ function crop(v, marks) {
   fs.writeFileSync(path.join(outDir, `frame_${v}.png`), harness.encodePng({ width: W, height: H, data }));
 }
 
-// ---- 4. plot ----------------------------------------------------------------
-const FONT = {   // 3x5 glyphs, rows top to bottom, bit 2 = left
-  "0": [7, 5, 5, 5, 7], "1": [2, 6, 2, 2, 7], "2": [7, 1, 7, 4, 7], "3": [7, 1, 7, 1, 7], "4": [5, 5, 7, 1, 1],
-  "5": [7, 4, 7, 1, 7], "6": [7, 4, 7, 5, 7], "7": [7, 1, 1, 1, 1], "8": [7, 5, 7, 5, 7], "9": [7, 5, 7, 1, 7],
-  ".": [0, 0, 0, 0, 2], "/": [1, 1, 2, 4, 4], " ": [0, 0, 0, 0, 0], "-": [0, 0, 7, 0, 0], "(": [1, 2, 2, 2, 1], ")": [4, 2, 2, 2, 4],
-  a: [0, 7, 1, 7, 7], d: [1, 1, 7, 5, 7], e: [7, 5, 7, 4, 7], f: [3, 4, 7, 4, 4], i: [2, 0, 2, 2, 2], l: [6, 2, 2, 2, 7],
-  m: [0, 7, 7, 5, 5], n: [0, 6, 5, 5, 5], o: [0, 7, 5, 5, 7], r: [0, 7, 4, 4, 4], s: [0, 7, 6, 1, 7], t: [4, 7, 4, 4, 3],
-  u: [0, 5, 5, 5, 7], x: [0, 5, 2, 2, 5], c: [0, 7, 4, 4, 7], h: [4, 4, 7, 5, 5], g: [7, 5, 7, 1, 7], p: [7, 5, 7, 4, 4],
-  w: [0, 5, 5, 7, 7], k: [4, 5, 6, 5, 5], y: [5, 5, 7, 1, 7], b: [4, 4, 7, 5, 7], v: [0, 5, 5, 5, 2],
-};
-function plot(points, file, ylabel) {
-  const W = 480, H = 320, L = 60, R = 20, T = 20, B = 50, px = Buffer.alloc(W * H * 4, 255);
-  const set = (x, y, c) => { if (x >= 0 && y >= 0 && x < W && y < H) { const o = (y * W + x) * 4; px[o] = c[0]; px[o + 1] = c[1]; px[o + 2] = c[2]; } };
-  const text = (s, x, y, c = [0, 0, 0], k = 2) => {
-    for (const ch of String(s).toLowerCase()) {
-      const g = FONT[ch] ?? FONT[" "];
-      g.forEach((row, r) => { for (let b = 0; b < 3; b++) if (row & (4 >> b)) for (let i = 0; i < k; i++) for (let j = 0; j < k; j++) set(x + b * k + i, y + r * k + j, c); });
-      x += 4 * k;
-    }
-  };
-  const xmax = Math.ceil(Math.max(...points.map((p) => p.x)) * 1.2), ymax = Math.max(...points.map((p) => p.y)) * 1.25 || 1;
-  const X = (v) => Math.round(L + (v / xmax) * (W - L - R)), Y = (v) => Math.round(H - B - (v / ymax) * (H - T - B));
-  for (let x = L; x < W - R; x++) set(x, H - B, [0, 0, 0]);
-  for (let y = T; y <= H - B; y++) set(L, y, [0, 0, 0]);
-  for (let i = 0; i <= 4; i++) {
-    const xv = (xmax * i) / 4, yv = (ymax * i) / 4;
-    for (let d = 0; d < 5; d++) set(X(xv), H - B + d, [0, 0, 0]), set(L - d, Y(yv), [0, 0, 0]);
-    text(xv.toFixed(1), X(xv) - 10, H - B + 8);
-    text(yv.toFixed(2), 4, Y(yv) - 5);
-  }
-  text("frames/s (dosbox-x fixed 3000)", L + 60, H - 18);
-  text(ylabel, L + 10, 4);
-  const colours = [[200, 0, 0], [0, 120, 0], [0, 0, 200], [160, 0, 160]];
-  points.forEach((p, n) => {
-    for (let dx = -3; dx <= 3; dx++) for (let dy = -3; dy <= 3; dy++) set(X(p.x) + dx, Y(p.y) + dy, colours[n % 4]);
-    text(p.label, X(p.x) + 6, Y(p.y) - 12 - 10 * (n % 2), colours[n % 4]);
-  });
-  fs.writeFileSync(path.join(outDir, file), harness.encodePng({ width: W, height: H, data: px }));
+// ---- 4. plots ----------------------------------------------------------------
+// Error (y) against f/s (x) on both meters side by side: one colour a
+// variant, asm filled, C++ (/C) open, the two joined; the key names them.
+function plot(cost, err, file, ylabel) {
+  const dat = path.join(build, `accuracy_${file}.dat`);
+  const asm = (v, k) => (cost[v].asm ? cost[v].asm[k] : "NaN");
+  fs.writeFileSync(dat, VARIANTS.map((v, n) => [n, v, asm(v, "fps"), cost[v]["C++"].fps, asm(v, "model"), cost[v]["C++"].model, err(v)].join(" ")).join("\n") + "\n");
+  const colours = ["#c00000", "#008000", "#0000c8", "#a000a0"];
+  const panel = (title, a, c) => [
+    `set title "${title}"`,
+    ...VARIANTS.map((v, n) => `set style line ${n + 1} lc rgb "${colours[n]}" lw 2 pt 7 ps 1.6`),
+    ...VARIANTS.map((v, n) => `set style line ${n + 11} lc rgb "${colours[n]}" lw 2 pt 6 ps 1.6`),
+    "plot " + VARIANTS.map((v, n) => [
+      ...(cost[v].asm ? [`'${dat}' every ::${n}::${n} using ${a}:7 with points ls ${n + 1} title "${v} asm"`,
+        `'${dat}' every ::${n}::${n} using (column(${a})):7:(column(${c}) - column(${a})):(0) with vectors nohead ls ${n + 1} notitle`] : []),
+      `'${dat}' every ::${n}::${n} using ${c}:7 with points ls ${n + 11} title "${v} /C"`].join(", ")).join(", "),
+  ];
+  const script = [
+    `set terminal pngcairo size 1100,460 font "DejaVu Sans,11"`,
+    `set output '${path.join(outDir, file)}'`,
+    "set multiplot layout 1,2",
+    "set grid", "set key outside right top vertical spacing 1.2", "set xrange [0:*]", "set yrange [0:*]", "set offsets 0, 2, graph 0.1, 0",
+    `set ylabel "${ylabel}"`,
+    'set xlabel "frames/s"',
+    ...panel("DOSBox-X, cycles fixed 3000", 3, 4),
+    ...panel("386SX-20 cycle model", 5, 6),
+    "unset multiplot",
+  ].join("\n");
+  execFileSync("gnuplot", [], { input: script });
 }
 
 // ---- the document -------------------------------------------------------------
 async function main() {
-  const cost = {};
+  let cost = {};
   const cache = path.join(outDir, "bench.json");
-  if (process.argv.includes("--no-bench") && fs.existsSync(cache)) Object.assign(cost, JSON.parse(fs.readFileSync(cache)));
+  if (process.argv.includes("--no-bench") && fs.existsSync(cache)) cost = JSON.parse(fs.readFileSync(cache));
   else {
-    for (const v of VARIANTS) { cost[v] = await bench(v); console.error(`${v}: ${cost[v].fps} f/s, cast ${cost[v].cast} ms`); }
+    for (const v of VARIANTS) {
+      cost[v] = {};
+      for (const [p, sw] of paths(v)) {
+        cost[v][p] = { ...(await bench(v, sw)), model: model(v, sw) };
+        console.error(`${v} ${p}: ${cost[v][p].fps} f/s (cast ${cost[v][p].cast} ms), 386SX-20 model ${cost[v][p].model} f/s`);
+      }
+    }
     fs.writeFileSync(cache, JSON.stringify(cost, null, 1) + "\n");
   }
   for (const v of VARIANTS) crop(v, acc.marks[v]);
-  plot(VARIANTS.map((v) => ({ label: v, x: cost[v].fps, y: acc.variants[v].dist_max })), "error_vs_fps.png", "max distance error (units)");
-  plot(VARIANTS.map((v) => ({ label: v, x: cost[v].fps, y: acc.variants[v].ideal_height_mean })), "ideal_vs_fps.png", "mean height error vs ideal camera (px)");
+  plot(cost, (v) => acc.variants[v].dist_max, "error_vs_fps.png", "max distance error (units)");
+  plot(cost, (v) => acc.variants[v].ideal_height_mean, "ideal_vs_fps.png", "mean height error against the ideal camera (px)");
   const row = (v) => {
-    const a = acc.variants[v], c = cost[v];
-    return `| \`${v}\` | ${c.fps.toFixed(2)} | ${c.cast.toFixed(2)} | ${a.wrong_style} (${a.strict_wrong_style}) | ${a.see_through} | ${a.spikes} | ` +
+    const a = acc.variants[v];
+    return `| \`${v}\` | ${a.wrong_style} (${a.strict_wrong_style}) | ${a.see_through} | ${a.spikes} | ` +
       `${a.tex_max} / ${a.tex_mean.toFixed(4)} | ${a.dist_max.toFixed(3)} / ${a.dist_mean.toFixed(3)} | ${(a.rel_max * 100).toFixed(2)} % / ${(a.rel_mean * 100).toFixed(3)} % | ` +
       `${a.height_max} / ${a.height_mean.toFixed(4)} (${a.height_off}) | ${a.ideal_height_max} / ${a.ideal_height_mean.toFixed(3)} | ${a.range_violations} |`;
   };
+  const seed = cost.seed.asm;
+  const speed = (v) => {
+    const a = cost[v].asm, c = cost[v]["C++"], pct = (x, y) => `${((x / y - 1) * 100).toFixed(1)} %`;
+    const na = "no asm";
+    return `| \`${v}\` | ${a ? a.fps.toFixed(2) : na} | ${c.fps.toFixed(2)} | ${a ? a.cast.toFixed(2) : na} | ${c.cast.toFixed(2)} | ${pct((a || c).fps, seed.fps)} | ` +
+      `${a ? a.model.toFixed(2) : na} | ${c.model.toFixed(2)} | ${pct((a || c).model, seed.model)} |`;
+  };
   const tmpl = fs.readFileSync(path.join(__dirname, "accuracy.md.in"), "utf8");
-  const table = ["| variant | f/s | cast ms/frame | wrong style (strict) | see-through | spikes | texcol err max / mean | distance err max / mean (units) | relative max / mean | height err px max / mean (columns off) | vs ideal camera: height px max / mean | >32-bit |",
-    "|---|---|---|---|---|---|---|---|---|---|---|---|", ...VARIANTS.map(row)].join("\n");
-  const doc = tmpl.replace("@TABLE@", table).replace("@SUITE@", suite).replace(/@POVS@/g, acc.povs).replace("@SCENE_POVS@", acc.scene_povs)
+  const table = ["| variant | wrong style (strict) | see-through | spikes | texcol err max / mean | distance err max / mean (units) | relative max / mean | height err px max / mean (columns off) | vs ideal camera: height px max / mean | >32-bit |",
+    "|---|---|---|---|---|---|---|---|---|---|", ...VARIANTS.map(row)].join("\n");
+  const speeds = ["| variant | DOSBox-X asm f/s | DOSBox-X /C f/s | asm cast ms/frame | /C cast ms/frame | fastest against seed asm | 386SX-20 asm f/s | 386SX-20 /C f/s | fastest against seed asm |",
+    "|---|---|---|---|---|---|---|---|---|", ...VARIANTS.map(speed)].join("\n");
+  const d = cost.dda.asm, pinhole = `The pinhole camera in asm, \`dda\`: ${d.fps.toFixed(2)} f/s against the seed asm's ${seed.fps.toFixed(2)} ` +
+    `on DOSBox-X (${((d.fps / seed.fps - 1) * 100).toFixed(1)} %), ${d.model.toFixed(2)} against ${seed.model.toFixed(2)} on the 386SX-20 model ` +
+    `(${((d.model / seed.model - 1) * 100).toFixed(1)} %); the target is within 10 %.`;
+  const doc = tmpl.replace("@TABLE@", table).replace("@SPEED@", speeds).replace("@PINHOLE@", pinhole).replace("@SUITE@", suite).replace(/@POVS@/g, acc.povs).replace("@SCENE_POVS@", acc.scene_povs)
     .replace("@HARD_POVS@", acc.hard_povs).replace("@COLUMNS@", acc.variants.seed.columns).replace(/@FRAMES@/g, frames)
     .replace(/@FRAME@/g, `${fx},${fy},${fdeg}`)
     .replace("@MARKS@", VARIANTS.map((v) => `\`${v}\` ${acc.marks[v].length}`).join(", "));
