@@ -38,7 +38,6 @@ units_e         dd ?                    ; dda: 64 - (x & 63), to the first x bou
 units_w         dd ?                    ; dda: x & 63, west
 units_s         dd ?                    ; dda: 64 - (y & 63), south
 units_n         dd ?                    ; dda: y & 63, north
-delta_x         dd ?                    ; dda: 64 / |rdx| (16.16, capped)
 side_x          dd ?                    ; dda: to the first x boundary
 delta_y         dd ?                    ; dda: 64 / |rdy|
 pov_x16         dd ?                    ; fine: x << 16
@@ -75,8 +74,6 @@ farthest        dw ?                    ; farthest so far
 view_angle      dw ?                    ; the POV's angle
 pov_x_lo        db ?                    ; x & 255: the texture column's base
 pov_y_lo        db ?                    ; y & 255
-x_reverse       db ?                    ; dda: 63 west (the X wall's texcol reversed), 0 east
-y_reverse       db ?                    ; dda: 63 south, 0 north
 east            db ?                    ; fine: the column faces east (1) or not (0)
 south           db ?                    ; fine: south (1) or not
 hx_face         db ?                    ; fine: the XZ hit's face (0: none)
@@ -124,23 +121,30 @@ ENDP    store_farthest
 ; ---- dda ---------------------------------------------------------------
 
 ; ecx = per_cell(m), edi = first_boundary(units, m) for m = esi = |r|
-; (16.16) and units = edi (0..64), as variants.cpp.  Clobbers eax, edx.
+; (16.16) and units = edi (0..64), as variants.cpp.  m > 2^9 (the usual
+; case) needs no test: units < m, and units * 2^32 / m < 2^29 = FAR_LIMIT.
+; Clobbers eax, edx.
 PROC    dda_axis NEAR
-        mov     ecx,FAR_LIMIT           ; m <= 2^9: delta = FAR_LIMIT
-        cmp     esi,200h
-        jbe     short @@side
+        cmp     esi,200h                ; m <= 2^9: delta = FAR_LIMIT
+        jbe     short @@far
         mov     edx,40h                 ; delta = 2^38 / m (< 2^29)
         xor     eax,eax
         div     esi
         mov     ecx,eax
-@@side: cmp     edi,esi                 ; units >= m: side = FAR_LIMIT
-        jae     short @@far
+        mov     edx,edi                 ; side = (units << 32) / m
+        xor     eax,eax
+        div     esi
+        mov     edi,eax
+        RET
+@@far:  mov     ecx,FAR_LIMIT           ; delta = FAR_LIMIT
+        cmp     edi,esi                 ; units >= m: side = FAR_LIMIT
+        jae     short @@cap
         mov     edx,edi                 ; q = (units << 32) / m (< 2^32: units < m)
         xor     eax,eax
         div     esi
-        cmp     eax,FAR_LIMIT           ; q > FAR_LIMIT: FAR_LIMIT
+        cmp     eax,ecx                 ; q > FAR_LIMIT: FAR_LIMIT
         jbe     short @@q
-@@far:  mov     eax,FAR_LIMIT
+@@cap:  mov     eax,ecx
 @@q:    mov     edi,eax                 ; side = q
         RET
 ENDP    dda_axis
@@ -221,8 +225,8 @@ dda_column:
         test    ebx,ebx
         jle     short @@w
         mov     edi,[units_e]
-@@w:    call    dda_axis                ; delta_x, side_x
-        mov     [delta_x],ecx
+@@w:    call    dda_axis                ; ebp = delta_x, side_x
+        mov     ebp,ecx
         mov     [side_x],edi
         mov     eax,[ray_dy]            ; esi = |rdy|
         cdq
@@ -237,33 +241,29 @@ dda_column:
         mov     edx,edi
         mov     [delta_y],ecx
         mov     ecx,[side_x]            ; ecx = side_x
-        mov     si,1                    ; east: si = 1 (xwall[.. + 1]), step +1, texcol as is
+        mov     si,1                    ; east: si = 1 (xwall[.. + 1]), step +1
         mov     [x_step],si
-        mov     [byte x_reverse],0
         cmp     [dword ray_dx],0
         jg      short @@e
-        xor     si,si                   ; west: si = 0, step -1, texcol reversed
+        xor     si,si                   ; west: si = 0, step -1
         mov     [word x_step],-1
-        mov     [byte x_reverse],TEX-1
-@@e:    mov     di,WallMaps.ywall+MAP_CELLS ; south: di = ywall + 64, step +64, texcol reversed
+@@e:    mov     di,WallMaps.ywall+MAP_CELLS ; south: di = ywall + 64, step +64
         mov     [word y_step],MAP_CELLS
-        mov     [byte y_reverse],TEX-1
         cmp     [dword ray_dy],0
         jg      short @@s
-        mov     di,WallMaps.ywall       ; north: di = ywall, step -64, texcol as is
+        mov     di,WallMaps.ywall       ; north: di = ywall, step -64
         mov     [word y_step],-MAP_CELLS
-        mov     [byte y_reverse],0
 @@s:    mov     bx,[cell0]              ; bx = &xwall[map_y * 64 + map_x]
         xor     al,al                   ; f = 0
         cmp     ecx,edx                 ; side_x < side_y: an x boundary first
         jge     short @@y
 ; register map of the walk:
-;   ecx = side_x    edx = side_y (16.16 units)    ds:bx = w + map_y * 64 + map_x
+;   ecx = side_x    edx = side_y    ebp = delta_x (16.16 units)    ds:bx = w + map_y * 64 + map_x
 ;   si = east (the x face's offset)    di = ywall + south * 64    al = face (0 until one)
 @@x:    or      al,[bx+si]              ; f = xwall[map_y * 64 + map_x + east]
         jnz     short dda_xhit
         add     bx,[x_step]             ; map_x += east ? 1 : -1
-        add     ecx,[delta_x]           ; side_x += delta_x
+        add     ecx,ebp                 ; side_x += delta_x
         cmp     ecx,edx                 ; side_x < side_y: the next x boundary
         jl      @@x
 @@y:    or      al,[bx+di]              ; f = ywall[(map_y + south) * 64 + map_x]
@@ -285,7 +285,9 @@ dda_xhit:
         imul    esi
         add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
         and     dl,TEX-1
-        xor     dl,[x_reverse]          ; west: col = 63 - col
+        cmp     [dword ray_dx],0        ; west: col = 63 - col
+        jg      short dda_emit
+        xor     dl,TEX-1
         jmp     short dda_emit
 dda_yhit:
         cmp     al,EDGE                 ; the map border: nothing
@@ -297,7 +299,9 @@ dda_yhit:
         imul    esi
         add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
         and     dl,TEX-1
-        xor     dl,[y_reverse]          ; south: col = 63 - col
+        cmp     [dword ray_dy],0        ; south: col = 63 - col
+        jle     short dda_emit
+        xor     dl,TEX-1
         jmp     short dda_emit
 
 ; nothing hit: style 0, texcol 0, side 0, d = MAX_DISTANCE - 1

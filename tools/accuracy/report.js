@@ -8,6 +8,7 @@
 //   4. the error-against-f/s plots (gnuplot, pngcairo)
 // usage: node tools/accuracy/report.js [--build DIR] [--frames N] [--no-bench]
 //   --no-bench: the f/s of docs/accuracy/bench.json (the last measured)
+//   --only NAME: measure that variant again, the others from bench.json
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -108,10 +109,10 @@ function plot(cost, err, file, ylabel) {
 // ---- the document -------------------------------------------------------------
 async function main() {
   let cost = {};
-  const cache = path.join(outDir, "bench.json");
-  if (process.argv.includes("--no-bench") && fs.existsSync(cache)) cost = JSON.parse(fs.readFileSync(cache));
-  else {
-    for (const v of VARIANTS) {
+  const cache = path.join(outDir, "bench.json"), only = arg("--only", null);
+  if ((process.argv.includes("--no-bench") || only) && fs.existsSync(cache)) cost = JSON.parse(fs.readFileSync(cache));
+  if (!process.argv.includes("--no-bench")) {
+    for (const v of VARIANTS.filter((n) => !only || n === only)) {
       cost[v] = {};
       for (const [p, sw] of paths(v)) {
         cost[v][p] = { ...(await bench(v, sw)), model: model(v, sw) };
