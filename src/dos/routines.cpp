@@ -30,6 +30,11 @@ void textured_asm(const View *v, const HeightTables *h, const WallPaint *p)
     else walls_textured(v, h, p);
 }
 
+void dda_asm(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
+{
+    asm_view_dda(w, t, camera_tables(), x, y, angle, v);
+}
+
 #ifndef RC_NO_EFFECTS
 // One asm loop per light choice of plan_light (without shading a lit plan
 // has sidelight), so that no column tests it; p->cmap is light_map().
@@ -53,7 +58,12 @@ void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 #endif
 } // namespace
 
+// float has no asm (docs/accuracy.md: bit-exact x87 would copy clang's
+// spills, and the code segment has no room): its C++ serves both sets.
 const Routines FAST_ROUTINES = {asm_gen_view,
+                                asm_view_fine,
+                                dda_asm,
+                                view_float,
                                 asm_fill_floor_ceiling,
                                 asm_blit,
                                 asm_present_view,
