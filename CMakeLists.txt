@@ -44,8 +44,14 @@ add_subdirectory(tools/accuracy)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
+# Run once or between frames, built for size (cmake/dos.cmake COLD).
+set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
+    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
+set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
+list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS
-    SOURCES ${CORE_SOURCES} src/dos/main.cpp src/dos/platform.cpp src/dos/routines.cpp src/dos/scale.cpp
+    SOURCES ${DOS_HOT}
+    COLD ${DOS_COLD}
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
     ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm)

@@ -21,10 +21,16 @@ file(MAKE_DIRECTORY ${DOS_OBJ_DIR})
 set(DOS_FLOAT_CXXFLAGS ${DOS_CXXFLAGS})
 list(REMOVE_ITEM DOS_FLOAT_CXXFLAGS -mno-80387)
 
+# COLD files run once or between frames (parsing, the report, /SELFTEST, DOS
+# services): -Oz, the smallest code, so that the one 64 KB code segment keeps
+# room for the asm; nothing a frame runs is among them.
+set(DOS_COLD_CXXFLAGS ${DOS_CXXFLAGS})
+list(TRANSFORM DOS_COLD_CXXFLAGS REPLACE "^-Os$" "-Oz")
+
 # dos_executable(NAME <exe> SOURCES <cpp...> ASM <asm...> [NOBUILTIN <cpp...>] [FLOAT <cpp...>]
-#                [DEFINES NAME=VALUE...])   DEFINES reach clang++, nasm and the layout
+#                [COLD <cpp...>] [DEFINES NAME=VALUE...])   DEFINES reach clang++, nasm and the layout
 function(dos_executable)
-  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN;FLOAT;DEFINES" ${ARGN})
+  cmake_parse_arguments(D "" "NAME" "SOURCES;ASM;NOBUILTIN;FLOAT;COLD;DEFINES" ${ARGN})
   list(TRANSFORM D_DEFINES PREPEND -D OUTPUT_VARIABLE defs)
   set(objdir ${DOS_OBJ_DIR}/${D_NAME}.obj)
   file(MAKE_DIRECTORY ${objdir})                             # objects per EXE
@@ -46,7 +52,7 @@ function(dos_executable)
     DEPENDS ${layout_gen}
     COMMENT "tools/layout -> ${D_NAME}.obj/layout.inc" VERBATIM)
   set(objs)
-  foreach(src IN LISTS D_SOURCES D_NOBUILTIN D_FLOAT)
+  foreach(src IN LISTS D_SOURCES D_NOBUILTIN D_FLOAT D_COLD)
     file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/${src})
     string(REPLACE "/" "_" tag ${rel})
     set(obj ${DOS_OBJ_DIR}/${D_NAME}.obj/${tag}.o)
@@ -57,6 +63,8 @@ function(dos_executable)
     endif()
     if(src IN_LIST D_FLOAT)
       set(flags ${DOS_FLOAT_CXXFLAGS})
+    elseif(src IN_LIST D_COLD)
+      set(flags ${DOS_COLD_CXXFLAGS})
     endif()
     set(deps)
     if(src STREQUAL "src/dos/routines.cpp")
