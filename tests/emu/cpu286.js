@@ -16,9 +16,13 @@ function blueShare({ data, width }) {
   return blue / all;
 }
 
+// The final screenshot waits a second after the batch's end: on a loaded
+// machine DOSBox-X's last frame can lag the text screen (once seen: 0 % blue).
+const SETTLE = [{ waitFor: "@@END@@" }, { wait: 1000 }];
+
 test("cpu286", async () => {
   const r = await harness.run({
-    ...paths(), cputype: "286", cycles: "fixed 50000", timeoutMs: 30000, finalShot: true,
+    ...paths(), cputype: "286", cycles: "fixed 50000", timeoutMs: 30000, finalShot: true, keys: SETTLE,
   });
   const shot = r.shots[0];
   assert.ok(r.lines[0] === "RAYCASTR needs a 386 or better.", `refusal line: ${JSON.stringify(r.lines)}`);

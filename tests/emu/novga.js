@@ -7,6 +7,9 @@ const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const { harness, paths } = require("./common");
 
+// The final screenshot waits a second after the batch's end (cpu286.js).
+const SETTLE = [{ waitFor: "@@END@@" }, { wait: 1000 }];
+
 // Share of lit pixels in the top 40 % of the screen (the banner's text).
 function litShare({ data, width, height }) {
   let lit = 0;
@@ -17,7 +20,7 @@ function litShare({ data, width, height }) {
 
 test("novga", async (t) => {
   for (const machine of ["cga", "hercules"]) await t.test(machine, async () => {
-    const r = await harness.run({ ...paths(), machine, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true });
+    const r = await harness.run({ ...paths(), machine, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true, keys: SETTLE });
     const shot = r.shots[0];
     assert.ok(r.lines.length === 1 && r.lines[0] === "RAYCASTR needs a VGA (mode 13h).", `${machine}: message ${JSON.stringify(r.lines)}`);
     assert.ok(r.errorlevel > 0, `${machine}: errorlevel ${r.errorlevel} non-zero`);
