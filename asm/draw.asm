@@ -1,6 +1,7 @@
-; draw.asm -- the 386 versions of draw_walls and fill_floor_ceiling
-; (src/render/draw.cpp), bit-exact to the C++.  The frame is in GS (FRAME),
-; the texture column in FS (AUX), as src/base/seg.h binds them.
+; draw.asm -- the 386 versions of fill_floor_ceiling, draw_walls and the
+; effects' wall drawers (src/render/draw.cpp), bit-exact to the C++.  The
+; frame is in GS (FRAME), the texture column in FS (AUX), as
+; src/base/seg.h binds them.
         INCLUDE "tasm.inc"
         IDEAL
         P386
@@ -31,6 +32,8 @@ asm_clipped     dw MAX_HEIGHT-VIEW_H dup (?) ; u16 asm_clipped[rows-VIEW_H-1]: o
 clipped_far     dw ?                    ; far pointer being called: offset (asm_clipped[...])
 asm_clipped_seg dw ?                    ;   and segment (u16 asm_clipped_seg: the clipped scalers')
 slices_end      dw ?                    ; &v->slice[VIEW_W]
+fill_colours    dw ?                    ; the fill's ceiling (low byte) and floor colours
+fill_end        dw ?                    ; screen + VIEW_W: screen + i = fill_end - (VIEW_W - i)
 IFNDEF RC_NO_EFFECTS
 height_table    dw ?                    ; h->height (lit and flat drawers)
 style_base      dw STYLES+1 dup (?)     ; u16 style_base[s]: textures + (s-1) * TEXTURE_BYTES (lit drawers)
@@ -425,6 +428,95 @@ PROC    asm_walls_flat_lit v:word, height:word, flat:word, screen:word, cmap:wor
         FLAT_WALLS 1                    ; walls_flat_lit
 ENDP    asm_walls_flat_lit
 
+ENDIF
+
+; extern "C" void asm_fill_floor_ceiling(u8 FRAME *screen, const View *v,
+;     const i16 *height, u8 *rows, u8 ceiling, u8 floor)
+; fill_floor_ceiling (src/render/draw.cpp): rows[i] = min(height[s.distance],
+; VIEW_H) for every column, and where that is fewer than rows[i] was, the
+; rows only the last slice covered get ceiling and floor again (refill).
+; Walking forward no slice shrinks, so the loop is most of the cost.
+PROC    asm_fill_floor_ceiling screen:word, v:word, height:word, rows:word, ceiling:byte, floor:byte
+        USES    ebp, ebx, esi, edi
+        mov     al,[ceiling]            ; fill_colours = ceiling, floor
+        mov     ah,[floor]
+        mov     [fill_colours],ax
+        mov     ax,[screen]             ; fill_end = screen + VIEW_W
+        add     ax,VIEW_W
+        mov     [fill_end],ax
+        mov     si,[v]                  ; si = &v->slice[0]
+        mov     di,[height]             ; di = height
+        mov     bp,[rows]               ; bp = &rows[0]
+        mov     cx,VIEW_W               ; cx = VIEW_W - i
+; register map of the column loop:
+;   ds:si = &v->slice[i]    ds:di = height    ss:bp = &rows[i] (ss = ds)
+;   cx = VIEW_W - i    bx = s.distance * 2    al = r, then was = the last slice's rows
+@@col:  mov     bx,[si+Slice.distance]  ; r = height[s.distance]
+        add     bx,bx
+        mov     ax,[bx+di]
+        cmp     ax,VIEW_H               ; if (r > VIEW_H) r = VIEW_H
+        jbe     short @@r
+        mov     al,VIEW_H
+@@r:    xchg    al,[bp]                 ; was = rows[i], rows[i] = r
+        cmp     al,[bp]                 ; was > r: the slice shrank
+        ja      short @@shrank
+@@next: add     si,Slice_size           ; ++i
+        inc     bp
+        dec     cx
+        jnz     @@col
+        RET
+@@shrank:
+        call    refill                  ; ceiling and floor where only the last slice was
+        jmp     short @@next
+ENDP    asm_fill_floor_ceiling
+
+; Column i = VIEW_W - cx, whose slice shrank from al = was to r = ss:[bp]
+; rows: ceiling over rows [was_top, top), floor over [top + r, was_top +
+; was), top = (VIEW_H - r) >> 1 (draw.cpp).  Keeps cx, si, di, bp.
+PROC    refill NEAR
+        push    cx
+        push    si
+        push    di
+        push    bp
+        mov     di,[fill_end]           ; di = screen + i
+        sub     di,cx
+        mov     ah,[bp]                 ; ah = r
+        mov     dl,VIEW_H               ; dl = was_top = (VIEW_H - was) >> 1
+        sub     dl,al
+        shr     dl,1
+        mov     dh,VIEW_H               ; dh = top = (VIEW_H - r) >> 1
+        sub     dh,ah
+        shr     dh,1
+        add     al,dl                   ; cl = was_top + was: the last slice's end
+        mov     cl,al
+        add     ah,dh                   ; ch = top + r: this slice's end
+        mov     ch,ah
+        mov     al,[byte fill_colours]  ; rows [was_top, top): ceiling
+        call    fill_run
+        mov     dx,cx                   ; rows [top + r, was_top + was): floor
+        xchg    dl,dh
+        mov     al,[byte fill_colours+1]
+        call    fill_run
+        pop     bp
+        pop     di
+        pop     si
+        pop     cx
+        RET
+ENDP    refill
+
+; Rows [dl, dh) of column di (screen + i) in GS get al, through `stores`.
+; Clobbers bx, si, bp.
+PROC    fill_run NEAR
+        movzx   bx,dl                   ; bp = stores_end - (dh - dl) * 5
+        movzx   bp,dh
+        sub     bp,bx
+        imul    bp,bp,-5
+        add     bp,stores_end
+        imul    si,bx,VIEW_W            ; si = screen + dl * VIEW_W + i
+        add     si,di
+        jmp     bp                      ; rows dh - dl - 1 .. 0; `stores` returns to our caller
+ENDP    fill_run
+
 ; VIEW_H stores, row VIEW_H-1 first: entered rows*5 bytes before its end,
 ; it writes rows rows-1 .. 0 of the slice at gs:si; then returns.
 stores:
@@ -435,42 +527,6 @@ stores:
 %assign row row-1
 %endrep
 stores_end:
-        RET                             ; back to the flat drawer
-ENDIF
-
-; extern "C" void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top,
-;                                        i32 bottom, u8 ceiling, u8 floor)
-; Rows are VIEW_W = 60 dwords, so each area is one REP STOSD into GS.
-PROC    asm_fill_floor_ceiling screen:word, top:dword, bottom:dword, ceiling:byte, floor:byte
-        USES    edi, es
-        mov     ax,gs                   ; es = FRAME
-        mov     es,ax
-        cld
-        mov     di,[screen]             ; di = screen
-        imul    cx,[top],VIEW_W/4       ; cx = top * VIEW_W / 4 dwords
-        mov     al,[ceiling]            ; eax = ceiling in every byte
-        call    fill
-        mov     di,[screen]             ; di = screen + bottom * VIEW_W
-        imul    ax,[bottom],VIEW_W
-        add     di,ax
-        mov     cx,VIEW_H               ; cx = (VIEW_H - bottom) * VIEW_W / 4
-        sub     cx,[bottom]
-        imul    cx,cx,VIEW_W/4
-        mov     al,[floor]              ; eax = floor in every byte
-        call    fill
-        RET
-ENDP    asm_fill_floor_ceiling
-
-; es:di = start, cx = dwords (<= 0: none), al = colour.  Clobbers eax, cx, di.
-PROC    fill NEAR
-        test    cx,cx                   ; for (i < n) ...
-        jle     short @@none
-        mov     ah,al                   ; eax = colour x 4
-        push    ax
-        shl     eax,16
-        pop     ax
-        rep stosd                       ;   screen[i] = colour, 4 at a time
-@@none: RET
-ENDP    fill
+        RET                             ; back to the caller
 
         END

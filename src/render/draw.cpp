@@ -33,18 +33,22 @@ void draw_slice_lit(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offs
     for (; rows > 0; --rows, dst += VIEW_W, offset += step) *dst = row[texcol[offset >> 16]];
 }
 
-// Whole rows, four pixels a store (rows are 240 bytes: dword aligned).
-static void fill_rows(u8 FRAME *screen, i32 from, i32 to, u8 color)
+static void flat_column(u8 FRAME *dst, i32 rows, u8 color)
 {
-    u32 FRAME *p = (u32 FRAME *)(screen + from * VIEW_W), *end = (u32 FRAME *)(screen + to * VIEW_W);
-    u32 c4 = color * 0x01010101u;
-    while (p < end) *p++ = c4;
+    for (i32 r = 0; r < rows; ++r) dst[r * VIEW_W] = color;
 }
 
-void fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor)
+void fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor)
 {
-    fill_rows(screen, 0, top, ceiling);
-    fill_rows(screen, bottom, VIEW_H, floor);
+    for (int i = 0; i < VIEW_W; ++i) {
+        i32 r = height[v->slice[i].distance], was = rows[i];
+        if (r > VIEW_H) r = VIEW_H;
+        rows[i] = (u8)r;
+        if (r >= was) continue;
+        i32 was_top = (VIEW_H - was) >> 1, top = (VIEW_H - r) >> 1;
+        flat_column(screen + was_top * VIEW_W + i, top - was_top, ceiling);
+        flat_column(screen + (top + r) * VIEW_W + i, was_top + was - top - r, floor);
+    }
 }
 
 // A slice of height h is centred on the view; one taller than the view is
@@ -112,11 +116,6 @@ void walls_textured_lit(const View *v, const HeightTables *h, const WallPaint *p
         const u8 AUX *tex = p->textures + (u32)(c.style - 1) * TEXTURE_BYTES + c.texcol * TEX;
         draw_slice_lit(dst, tex, rows, offset, step, light_row(c, p));
     }
-}
-
-static void flat_column(u8 FRAME *dst, i32 rows, u8 color)
-{
-    for (i32 r = 0; r < rows; ++r) dst[r * VIEW_W] = color;
 }
 
 void walls_flat(const View *v, const HeightTables *h, const WallPaint *p)

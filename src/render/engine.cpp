@@ -122,6 +122,7 @@ bool engine_plan(Engine *e, u32 effects)
         e->cmap = kind;
     }
     e->plan = plan;
+    forget_fill(e); // the last plan may not have filled, or filled other rows
     e->paint.textures = aux_ptr<u8>(e->textures);
     e->paint.screen = frame_ptr<u8>(e->frame);
     e->paint.cmap = light_map(e->frame);
@@ -175,19 +176,23 @@ static void cast_view(Engine *e)
     }
 }
 
-// The seed's DrawFrame, into the ScreenBuffer: ceiling and floor down to
-// the shortest slice's rows (FarthestWall's height; none when even that
-// covers the view), then the plan's wall drawer.
+void forget_fill(Engine *e)
+{
+    for (u8 &r : e->fill_rows) r = VIEW_H;
+    e->view_known = false; // and present it whole
+}
+
+// The seed's DrawFrame, into the ScreenBuffer: ceiling and floor where this
+// frame's slices left them uncovered and the last frame's did not (the seed
+// filled whole rows down to FarthestWall's slice, every frame), then the
+// plan's wall drawer.
 static void draw_frame(Engine *e, u32 *t)
 {
     plat::bind_aux(e->textures);
     plat::bind_frame(e->frame);
-    i32 hmin = e->heights.height[e->view.farthest];
-    if (e->plan.fill && hmin < VIEW_H) { // floorceil
-        i32 top = (VIEW_H - hmin) >> 1;
-        active_routines->fill_floor_ceiling(frame_ptr<u8>(e->frame), top, top + hmin, e->scene.ceiling_color,
-                                            e->scene.floor_color);
-    }
+    if (e->plan.fill)
+        active_routines->fill_floor_ceiling(frame_ptr<u8>(e->frame), &e->view, e->heights.height, e->fill_rows,
+                                            e->scene.ceiling_color, e->scene.floor_color);
     e->times.fill += lap(t);
     active_routines->wall(e->plan.walls)(&e->view, &e->heights, &e->paint);
     e->times.walls += lap(t);
@@ -206,8 +211,9 @@ void render_frame(Engine *e)
 // Only what can have changed goes to video memory (each byte written there
 // waits for the ISA bus; reading system memory does not).  The screen holds
 // the last ScreenBuffer; since then render_frame wrote its slices and, with
-// the fill, ceiling and floor outside the shortest one, which changes a byte
-// only where the last frame had a slice.  Slices are centred, so a taller
+// the fill, ceiling and floor only where the last frame had a slice (or,
+// after forget_fill, everywhere outside this frame's: then it goes whole).
+// Slices are centred, so a taller
 // one's rows include a shorter one's: a column can differ only within the
 // taller of its two slices (present_view).  The first frame, and a frame
 // after present_screen or /SELFTEST's spoiling (face_drawn == 0), go whole.

@@ -120,9 +120,48 @@ void frame_check(SelftestResult *r, const Pov &p, const char *what, u32 bytes)
     mismatch(r, line.str(": ").str(what).str(", ").num(bytes).str(" bytes differ"));
 }
 
+// A test pattern under the slices, so that both sets draw over the same bytes.
+void pattern(u8 FRAME *screen)
+{
+    for (u32 i = 0; i < SCREEN_BYTES; ++i) screen[i] = (u8)(i * 7 + (i >> 8));
+}
+
+// set's fill_floor_ceiling of e->view over the pattern, as if the last
+// frame's slices had had made-up rows: shrunk, grown and equal columns, 0
+// and VIEW_H among them.  Leaves them in e->fill_rows.
+void fill_over_pattern(Engine *e, const Routines &set, u32 seed)
+{
+    for (int i = 0; i < VIEW_W; ++i) e->fill_rows[i] = (u8)((i * 37 + seed * 11) % (VIEW_H + 1));
+    pattern(frame_ptr<u8>(e->frame));
+    set.fill_floor_ceiling(frame_ptr<u8>(e->frame), &e->view, e->heights.height, e->fill_rows, e->scene.ceiling_color,
+                           e->scene.floor_color);
+}
+
+// The fill alone from a known ScreenBuffer (a frame_case draws from an
+// unknown one): ref's bytes kept in video memory, then test's, and the
+// rows both leave.
+void fill_case(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
+{
+    Far video = plat::video_mem();
+    const u8 FRAME *screen = frame_ptr<u8>(e->frame);
+    u8 AUX *view = aux_ptr<u8>(video) + VIEW_Y * SCREEN_W + VIEW_X;
+    u8 ref_rows[VIEW_W];
+    fill_over_pattern(e, ref, r->frames);
+    for (int i = 0; i < VIEW_W; ++i) ref_rows[i] = e->fill_rows[i];
+    plat::bind_aux(video);
+    ref.blit(screen, VIEW_W, view, VIEW_W, VIEW_H);
+    fill_over_pattern(e, test, r->frames);
+    u32 bytes = differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H);
+    for (int i = 0; i < VIEW_W; ++i) bytes += ref_rows[i] != e->fill_rows[i];
+    frame_check(r, e->pov, "fill", bytes);
+    forget_fill(e);
+}
+
 // One frame at e->pov: ref draws and presents it (video memory then holds
 // ref's frame), test draws it (compared with that) and, over spoilt video
-// memory, presents it (compared with test's ScreenBuffer and face).
+// memory, presents it (compared with test's ScreenBuffer and face).  Both
+// draw from a ScreenBuffer the fill does not know; fill_case then checks
+// the fill from a known one.
 void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
 {
     if (r->poll) r->poll();
@@ -133,11 +172,13 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     u8 AUX *face_view = aux_ptr<u8>(video) + FACE_Y * SCREEN_W + FACE_X;
     bool has_face = e->plan.face;
     active_routines = &ref;
+    forget_fill(e);
     render_frame(e);
     e->face_drawn = 0; // present the face whether or not it changed
     present_frame(e);
     ref_view = e->view;
     active_routines = &test;
+    forget_fill(e);
     render_frame(e);
     plat::bind_aux(video);
     frame_check(r, e->pov, "view", same_view(ref_view, e->view) ? 0 : sizeof(View));
@@ -148,13 +189,8 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     present_frame(e);
     frame_check(r, e->pov, "blit", differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H, has_face));
     if (has_face) frame_check(r, e->pov, "face blit", differ(face, FACE_W, face_view, SCREEN_W, FACE_W, FACE_H));
+    if (e->plan.fill) fill_case(e, ref, test, r);
     ++r->frames;
-}
-
-// A test pattern under the slices, so that both sets draw over the same bytes.
-void pattern(u8 FRAME *screen)
-{
-    for (u32 i = 0; i < SCREEN_BYTES; ++i) screen[i] = (u8)(i * 7 + (i >> 8));
 }
 
 // The near walls cases run through every distance below the light's

@@ -1,8 +1,11 @@
 // /SELFTEST's comparison code on the host: deliberately wrong routines are
 // caught and described, and nothing but them is reported.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
+#include "game/replay.h"
 #include "render/draw.h"
 #include "render/present.h"
 #include "render/selftest.h"
@@ -202,6 +205,28 @@ TEST(Selftest, CatchesWrongWallsAlone)
     EXPECT_EQ(std::string(r.first.c_str()).find(": view, "), std::string::npos) << r.first.c_str();
 }
 
+// A fill that forgets what the ScreenBuffer holds: right only from an
+// unknown one, which is how every frame_case draws, so only the fill's own
+// case can see it.
+void forgetful_fill(u8 *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor)
+{
+    for (int i = 0; i < VIEW_W; ++i) rows[i] = VIEW_H;
+    fill_floor_ceiling(screen, v, height, rows, ceiling, floor);
+}
+
+TEST(Selftest, CatchesAFillThatForgetsTheBuffer)
+{
+    Loaded l;
+    Routines bad = CPP_ROUTINES;
+    bad.fill_floor_ceiling = forgetful_fill;
+    SelftestResult r;
+    selftest_frames(l.e.get(), CPP_ROUTINES, bad, 6, &r);
+    std::string log = r.first.c_str();
+    EXPECT_GT(r.mismatches, 0u);
+    EXPECT_NE(log.find(": fill, "), std::string::npos) << log;
+    EXPECT_EQ(log.find(": draw, "), std::string::npos) << log;
+}
+
 TEST(Selftest, WallsFramesCatchAWrongSlice)
 {
     Loaded l;
@@ -214,5 +239,36 @@ TEST(Selftest, WallsFramesCatchAWrongSlice)
     EXPECT_NE(std::string(r.first.c_str()).find(": walls 1 kind 0 scale 10000, 1 bytes differ"), std::string::npos)
         << r.first.c_str();
     EXPECT_EQ(l.e->heights.height_scale, 10000); // restored
+}
+} // namespace
+
+namespace {
+// The fill's rule (draw.h): over the /BENCH walk and a walk backwards away
+// from the walls, each frame drawn with the fill knowing the ScreenBuffer
+// equals the same frame drawn from an unknown one (every column filled),
+// byte for byte; and the walk does shrink slices, so the rule is used.
+TEST(Fill, KnowingTheBufferChangesNoByte)
+{
+    Loaded l;
+    Engine *e = l.e.get();
+    const u8 *screen = frame_ptr<u8>(e->frame);
+    std::vector<u8> known(VIEW_W * VIEW_H);
+    u32 shrunk = 0, frames = 0;
+    FrameInput in;
+    for (u32 f = 0; bench_input(f, &in) || f < 800; ++f, ++frames) {
+        u8 held = f < 678 ? in.held : (f & 16 ? IN_DOWN : IN_DOWN | IN_LEFT);
+        for (int t = 0; t < (f < 678 ? in.ticks : 1); ++t)
+            move_tick(&e->pov, held, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
+        u8 was[VIEW_W];
+        std::copy(e->fill_rows, e->fill_rows + VIEW_W, was);
+        render_frame(e);
+        for (int i = 0; i < VIEW_W; ++i) shrunk += e->fill_rows[i] < was[i];
+        std::copy(screen, screen + VIEW_W * VIEW_H, known.begin());
+        forget_fill(e);
+        render_frame(e);
+        ASSERT_TRUE(std::equal(known.begin(), known.end(), screen)) << "frame " << f;
+    }
+    EXPECT_EQ(frames, 800u);
+    EXPECT_GT(shrunk, 1000u) << "columns whose slice shrank";
 }
 } // namespace

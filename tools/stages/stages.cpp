@@ -72,9 +72,9 @@ int main(int argc, char **argv)
     render_frame(&e); // cast + draw
     write_pcx(out + "/map.pcx", overhead(e).data(), 256, 256, e.palette);
     write_pcx(out + "/walls.pcx", screen, VIEW_W, VIEW_H, e.palette);
-    i32 h = e.heights.height[e.view.farthest], top = (VIEW_H - h) >> 1;
     for (u32 i = 0; i < SCREEN_BYTES; ++i) screen[i] = 3; // panel grey: "not drawn"
-    fill_floor_ceiling(screen, top, top + h, e.scene.ceiling_color, e.scene.floor_color);
+    forget_fill(&e);                                      // a first frame: every column
+    fill_floor_ceiling(screen, &e.view, e.heights.height, e.fill_rows, e.scene.ceiling_color, e.scene.floor_color);
     write_pcx(out + "/fill.pcx", screen, VIEW_W, VIEW_H, e.palette);
     render_frame(&e);
     present_screen(&e);
