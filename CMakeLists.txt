@@ -44,7 +44,8 @@ add_subdirectory(tools/accuracy)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
-# Run once or between frames, built for size (cmake/dos.cmake COLD).
+# Run once, between frames or only to call the stages' routines (game.cpp,
+# engine.cpp), built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
     src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/game/game.cpp
     src/render/engine.cpp)
