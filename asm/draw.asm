@@ -431,11 +431,12 @@ ENDP    asm_walls_flat_lit
 ENDIF
 
 ; extern "C" void asm_fill_floor_ceiling(u8 FRAME *screen, const View *v,
-;     const i16 *height, u8 *rows, u8 ceiling, u8 floor)
-; fill_floor_ceiling (src/render/draw.cpp): rows[i] = min(height[s.distance],
-; VIEW_H) for every column, and where that is fewer than rows[i] was, the
-; rows only the last slice covered get ceiling and floor again (refill).
-; Walking forward no slice shrinks, so the loop is most of the cost.
+;     const i16 *height, i16 *rows, u8 ceiling, u8 floor)
+; fill_floor_ceiling (src/render/draw.cpp): rows[i] = height[s.distance]
+; for every column, and where that is below both the old rows[i] and
+; VIEW_H, the rows only the last slice covered get ceiling and floor again
+; (refill).  Walking forward no slice shrinks, so the loop is most of the
+; cost: the clip to the view waits for a column that shrank.
 PROC    asm_fill_floor_ceiling screen:word, v:word, height:word, rows:word, ceiling:byte, floor:byte
         USES    ebp, ebx, esi, edi
         mov     al,[ceiling]            ; fill_colours = ceiling, floor
@@ -450,18 +451,15 @@ PROC    asm_fill_floor_ceiling screen:word, v:word, height:word, rows:word, ceil
         mov     cx,VIEW_W               ; cx = VIEW_W - i
 ; register map of the column loop:
 ;   ds:si = &v->slice[i]    ds:di = height    ss:bp = &rows[i] (ss = ds)
-;   cx = VIEW_W - i    bx = s.distance * 2    al = r, then was = the last slice's rows
+;   cx = VIEW_W - i    bx = s.distance * 2    ax = r, then was = the last slice's height
 @@col:  mov     bx,[si+Slice.distance]  ; r = height[s.distance]
         add     bx,bx
         mov     ax,[bx+di]
-        cmp     ax,VIEW_H               ; if (r > VIEW_H) r = VIEW_H
-        jbe     short @@r
-        mov     al,VIEW_H
-@@r:    xchg    al,[bp]                 ; was = rows[i], rows[i] = r
-        cmp     al,[bp]                 ; was > r: the slice shrank
+        xchg    ax,[bp]                 ; was = rows[i], rows[i] = r
+        cmp     ax,[bp]                 ; was > r: the slice shrank
         ja      short @@shrank
 @@next: add     si,Slice_size           ; ++i
-        inc     bp
+        add     bp,2
         dec     cx
         jnz     @@col
         RET
@@ -470,11 +468,17 @@ PROC    asm_fill_floor_ceiling screen:word, v:word, height:word, rows:word, ceil
         jmp     short @@next
 ENDP    asm_fill_floor_ceiling
 
-; Column i = VIEW_W - cx, whose slice shrank from al = was to r = ss:[bp]
-; rows: ceiling over rows [was_top, top), floor over [top + r, was_top +
-; was), top = (VIEW_H - r) >> 1 (draw.cpp).  Keeps cx, si, di, bp.
+; Column i = VIEW_W - cx, whose slice shrank from ax = was to r = ss:[bp]
+; rows: if r < VIEW_H, ceiling over rows [was_top, top), floor over [top +
+; r, was_top + was), was clipped to VIEW_H, top = (VIEW_H - r) >> 1
+; (draw.cpp).  Keeps cx, si, di, bp.
 PROC    refill NEAR
-        push    cx
+        cmp     [word bp],VIEW_H        ; r >= VIEW_H: the slice covers the view
+        jae     short @@covered
+        cmp     ax,VIEW_H               ; if (was > VIEW_H) was = VIEW_H
+        jbe     short @@was
+        mov     al,VIEW_H
+@@was:  push    cx
         push    si
         push    di
         push    bp
@@ -501,6 +505,7 @@ PROC    refill NEAR
         pop     di
         pop     si
         pop     cx
+@@covered:
         RET
 ENDP    refill
 

@@ -31,7 +31,7 @@ void asm_gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
 void asm_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
 void asm_view_dda(const WallMaps *w, const TrigTables AUX *t, const CameraTables *c, i32 x, i32 y, i32 angle, View *v);
 void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
-void asm_fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor);
+void asm_fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor);
 void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
 void asm_present_view(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);
 // walls_textured_lit with the colormap at light_map(), for side_mask 1 and

@@ -38,13 +38,13 @@ static void flat_column(u8 FRAME *dst, i32 rows, u8 color)
     for (i32 r = 0; r < rows; ++r) dst[r * VIEW_W] = color;
 }
 
-void fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor)
+void fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor)
 {
     for (int i = 0; i < VIEW_W; ++i) {
         i32 r = height[v->slice[i].distance], was = rows[i];
-        if (r > VIEW_H) r = VIEW_H;
-        rows[i] = (u8)r;
-        if (r >= was) continue;
+        rows[i] = (i16)r;
+        if (r >= was || r >= VIEW_H) continue;
+        if (was > VIEW_H) was = VIEW_H;
         i32 was_top = (VIEW_H - was) >> 1, top = (VIEW_H - r) >> 1;
         flat_column(screen + was_top * VIEW_W + i, top - was_top, ceiling);
         flat_column(screen + (top + r) * VIEW_W + i, was_top + was - top - r, floor);

@@ -14,13 +14,14 @@ constexpr u32 TEXTURE_BYTES = TEX * TEX;
 void draw_slice(u8 FRAME *dst, const u8 AUX *texcol, i32 rows, fix16_16 offset, fix16_16 step);
 
 // Ceiling and floor around this frame's slices, column by column, only
-// where they can have changed.  rows[i] is how many rows column i's slice
-// has in the ScreenBuffer (VIEW_H: not known); above and below it the
-// buffer holds ceiling and floor already.  Slices are centred, so a taller
-// slice covers a shorter one's rows: only a column whose slice shrank gets
-// ceiling from the old top to the new one and floor from the new bottom to
-// the old.  Walking forward, nothing; rows[i] becomes this frame's.
-void fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor);
+// where they can have changed.  rows[i] is the height of column i's slice
+// in the ScreenBuffer (taller than the view when clipped; VIEW_H: not
+// known); above and below it the buffer holds ceiling and floor already.
+// Slices are centred, so a taller slice covers a shorter one's rows: only
+// a column whose slice shrank below the view's height gets ceiling from the
+// old top to the new one and floor from the new bottom to the old.  Walking
+// forward, nothing; rows[i] becomes this frame's.
+void fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor);
 
 // DrawFrame in two parts: the floor/ceiling fill, then every column's slice.
 void draw_walls(const View *v, const HeightTables *h, const u8 AUX *textures, u8 FRAME *screen);

@@ -178,7 +178,7 @@ static void cast_view(Engine *e)
 
 void forget_fill(Engine *e)
 {
-    for (u8 &r : e->fill_rows) r = VIEW_H;
+    for (i16 &r : e->fill_rows) r = VIEW_H;
     e->view_known = false; // and present it whole
 }
 

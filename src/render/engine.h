@@ -29,7 +29,7 @@ struct Engine {
     int face_drawn = 0;                    // 1 + the face frame on the screen now, -1 no face (0: screen unknown)
     bool view_known = false;               // the view on the screen is the last ScreenBuffer presented
     u8 strip_rows[PRESENT_STRIPS] = {};    // its tallest slice per strip, rows (present_view)
-    u8 fill_rows[VIEW_W] = {};             // each column's slice rows in the ScreenBuffer, VIEW_H: not known
+    i16 fill_rows[VIEW_W] = {};            // each column's slice height in the ScreenBuffer, VIEW_H: not known
                                            // (fill_floor_ceiling; engine_plan and forget_fill set VIEW_H)
     StageTimes times = {};                 // accumulated by render_frame / present_frame
     Precision precision = Precision::SEED; // /P: which GenView (variants.h)

@@ -19,7 +19,7 @@ struct Routines {
     void (*gen_fine)(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
     void (*gen_dda)(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
     void (*gen_float)(const WallMaps *w, i32 x, i32 y, i32 angle, View *v);
-    void (*fill_floor_ceiling)(u8 FRAME *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor);
+    void (*fill_floor_ceiling)(u8 FRAME *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
     void (*present_view)(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);
     // The render plan's wall drawers, by WallKind (effects.h, draw.h).

@@ -127,11 +127,11 @@ void pattern(u8 FRAME *screen)
 }
 
 // set's fill_floor_ceiling of e->view over the pattern, as if the last
-// frame's slices had had made-up rows: shrunk, grown and equal columns, 0
-// and VIEW_H among them.  Leaves them in e->fill_rows.
+// frame's slices had had made-up heights: shrunk, grown and equal columns,
+// 0, VIEW_H and clipped ones among them.  Leaves this frame's in e->fill_rows.
 void fill_over_pattern(Engine *e, const Routines &set, u32 seed)
 {
-    for (int i = 0; i < VIEW_W; ++i) e->fill_rows[i] = (u8)((i * 37 + seed * 11) % (VIEW_H + 1));
+    for (int i = 0; i < VIEW_W; ++i) e->fill_rows[i] = (i16)((i * 37 + seed * 11) % (2 * VIEW_H + 1));
     pattern(frame_ptr<u8>(e->frame));
     set.fill_floor_ceiling(frame_ptr<u8>(e->frame), &e->view, e->heights.height, e->fill_rows, e->scene.ceiling_color,
                            e->scene.floor_color);
@@ -145,7 +145,7 @@ void fill_case(Engine *e, const Routines &ref, const Routines &test, SelftestRes
     Far video = plat::video_mem();
     const u8 FRAME *screen = frame_ptr<u8>(e->frame);
     u8 AUX *view = aux_ptr<u8>(video) + VIEW_Y * SCREEN_W + VIEW_X;
-    u8 ref_rows[VIEW_W];
+    i16 ref_rows[VIEW_W];
     fill_over_pattern(e, ref, r->frames);
     for (int i = 0; i < VIEW_W; ++i) ref_rows[i] = e->fill_rows[i];
     plat::bind_aux(video);

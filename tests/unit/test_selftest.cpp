@@ -208,7 +208,7 @@ TEST(Selftest, CatchesWrongWallsAlone)
 // A fill that forgets what the ScreenBuffer holds: right only from an
 // unknown one, which is how every frame_case draws, so only the fill's own
 // case can see it.
-void forgetful_fill(u8 *screen, const View *v, const i16 *height, u8 *rows, u8 ceiling, u8 floor)
+void forgetful_fill(u8 *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor)
 {
     for (int i = 0; i < VIEW_W; ++i) rows[i] = VIEW_H;
     fill_floor_ceiling(screen, v, height, rows, ceiling, floor);
@@ -259,10 +259,10 @@ TEST(Fill, KnowingTheBufferChangesNoByte)
         u8 held = f < 678 ? in.held : (f & 16 ? IN_DOWN : IN_DOWN | IN_LEFT);
         for (int t = 0; t < (f < 678 ? in.ticks : 1); ++t)
             move_tick(&e->pov, held, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
-        u8 was[VIEW_W];
+        i16 was[VIEW_W];
         std::copy(e->fill_rows, e->fill_rows + VIEW_W, was);
         render_frame(e);
-        for (int i = 0; i < VIEW_W; ++i) shrunk += e->fill_rows[i] < was[i];
+        for (int i = 0; i < VIEW_W; ++i) shrunk += e->fill_rows[i] < was[i] && e->fill_rows[i] < VIEW_H;
         std::copy(screen, screen + VIEW_W * VIEW_H, known.begin());
         forget_fill(e);
         render_frame(e);
