@@ -84,6 +84,10 @@ include(cmake/web.cmake)               # `web`: build/web/, the page; `dist` add
 # ---- tests -----------------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)
+# float.cpp must round each operation once, as IEEE double (its header): no
+# FMA contraction in any host target that compiles it (DOS: cmake/dos.cmake).
+set_source_files_properties(${FLOAT_SOURCES} DIRECTORY ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests
+                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The build tree is what DOSBox mounts as C: RAYCASTR.EXE plus data/.
 add_custom_target(stage_data ALL

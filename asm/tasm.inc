@@ -10,10 +10,12 @@
 ; This file adds, as macros:
 ;
 ;   IDEAL  P386                         the mode lines (P386: 16-bit segments, 386 code)
+;   P387                                387 instructions (asm/variants.asm's float)
 ;   CODESEG [name]  DATASEG  UDATASEG   the simplified segments (.text or .name,
 ;                                       .data, .bss); CODESEG STARTUP: the entry
 ;   PUBLIC a, b ...  EXTRN a:PROC ...   symbols shared with C++ and the linker
-;   PROC name [NEAR] [arg:type, ...]    a routine; C++ calls it unless NEAR
+;   PROC name [NEAR|FAR] [arg:type, ...] a routine; C++ calls it unless NEAR
+;                                       (FAR: through a near entry, below)
 ;   USES reg, reg ...                   pushes them; RET pops them again
 ;   BPFRAME                             mov bp,sp: the arguments through BP
 ;   RET                                 the routine's return (see below)
@@ -35,6 +37,12 @@
 ; read their arguments off ESP right after the USES pushes (or through BP
 ; after BPFRAME), as they always have.
 ;
+; A FAR PROC lives in a code segment of its own (CODESEG name, placed by
+; src/dos/raycastr.ld after .text): C++ calls a near entry in .text with
+; `calll`, and the entry calls the routine with a 16-bit CALL FAR, so the
+; arguments are 8 bytes above the routine's far return address (the far
+; return, then C++'s); its RET is the USES pops and RETF.
+;
 ; The departures from TASM, each NASM's spelling of a TASM construct:
 ;   %macro/%endmacro  for MACRO/ENDM,  %rep/%endrep  for REPT/ENDM,
 ;   %assign  for `=`,  %%label  for LOCAL labels in a macro,  %1..%9  for
@@ -54,6 +62,11 @@
 %imacro P386 0
         BITS    16                      ; real-mode segments
         CPU     386                     ; 386 instructions and registers
+%endmacro
+; P387: TASM's word for the 387's instructions.  NASM has no coprocessor
+; level of its own: `CPU 386` (P386) admits every x87 instruction already,
+; so here P387 only marks a file as 387 code; P386 comes first.
+%imacro P387 0
 %endmacro
 
 %imacro CODESEG 0-1
@@ -120,11 +133,19 @@
         __TASM_NAME %1
 %xdefine %$name __tasm_name
 %assign %$near 0
+%assign %$far 0
+%assign %$ret 4                         ; bytes of return addresses below the arguments
 %xdefine %$args
 %xdefine %$pops
 %assign __tasm_uses 0                   ; bytes USES pushed (the argument bias)
 %define __tasm_base esp                 ; the arguments' base register
 %assign %$argi 0
+%substr __tasm_f __tasm_rest 1,4        ; FAR, then the first argument (if any)
+%if __tasm_f = 'FAR '
+%assign %$far 1
+%assign %$ret 8
+%substr __tasm_rest __tasm_rest 5,-1
+%endif
 %deftok __tasm_first __tasm_rest
 %ifidni __tasm_first,NEAR
 %assign %$near 1
@@ -138,7 +159,8 @@
 %$name:
 %endmacro
 
-; one argument: its name is [__tasm_base + USES bytes + 4 + 4 * index].
+; one argument: its name is [__tasm_base + USES bytes + 4 + 4 * index]
+; (FAR: 8 + 4 * index).
 ; It is defined through __TASM_ARGREF(name, offset), which ENDP turns into
 ; the bare name, so that ENDP can %undef it (NASM expands a name it is
 ; asked to %undef through %[...]; a macro does not expand inside itself).
@@ -150,7 +172,7 @@
 %else
 %xdefine %$args %$args, __tasm_w
 %endif
-%assign __tasm_off 4+4*%$argi
+%assign __tasm_off %$ret+4*%$argi
 %define %[__tasm_name] __TASM_ARGREF(%[__tasm_name],%[__tasm_off])
 %assign %$argi %$argi+1
 %endmacro
@@ -195,12 +217,15 @@
 %endrep
 %endmacro
 
-; RET: in a PROC C++ calls, the USES pops and the 32-bit return;
-; elsewhere (NEAR PROCs, plain labels) the 16-bit near return
+; RET: in a PROC C++ calls, the USES pops and the 32-bit return; in a FAR
+; PROC the pops and the far return; elsewhere (NEAR PROCs, plain labels) the 16-bit near return
 %imacro RET 0
 %ifctx proc
 %if %$near
         ret
+%elif %$far
+        __TASM_POPS %$pops
+        retf
 %else
         __TASM_POPS %$pops
         o32 ret

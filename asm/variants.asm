@@ -1,6 +1,6 @@
 ; variants.asm -- the 386 versions of the precision variants' GenViews
-; (src/variants/variants.cpp: gen_view_dda, gen_view_fine), bit-exact to
-; the C++.  The wall maps, the View and the camera tables are in DGROUP
+; (src/variants/variants.cpp: gen_view_dda, gen_view_fine; float.cpp:
+; gen_view_float, 387 code), bit-exact to the C++.  The wall maps, the View and the camera tables are in DGROUP
 ; (DS); the trig tables (dda) or the fine tables (fine) in FS (AUX).
 ;
 ; Where they differ from the C++ in *how* (never in what):
@@ -17,19 +17,49 @@
 ;    (as the C++) and need no count: the stepping axis meets EDGE on the map
 ;    border within 65 boundaries.  The minor walk keeps its remainder less
 ;    the tangent (rest - t, unsigned): the add's carry is rest + r >= t.
+;  * float: the caller (src/dos/routines.cpp) has set the 387 to 53-bit
+;    precision, round to nearest (plat::fpu_double), so every fadd, fmul and
+;    fdiv here rounds as the C++'s double does; the same operations in the
+;    same order give the same bits, whatever stays in the 80-bit stack.
+;    Doubles become integers by FIST with rounding down (the control word's
+;    RC 01b for that one instruction), the C++ truncating: they are the same
+;    for the values >= 0 converted, and a cross in [-1, 0) gives -1, which the
+;    unsigned range check (u32)n < WORLD then turns away as the C++'s c >= 0
+;    does.  The walks need no count: the map border (k = 0, 64) is EDGE.
 ; No self-modifying code.
         INCLUDE "tasm.inc"
         IDEAL
         P386
+        P387
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View TrigTables WallMaps FineTables CameraTables
 
         PUBLIC  asm_view_dda
         PUBLIC  asm_view_fine
+        PUBLIC  asm_view_float
+        EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
 
 FAR_LIMIT   EQU 20000000h               ; 8192 units in 16.16: beyond any ray inside the map
 CROSS_LIMIT EQU WORLD*10000h            ; (u32)cross must stay below: 16.16 world units
 
-        UDATASEG                        ; dwords first: aligned
+        DATASEG
+half            dq 0.5                  ; float: the 0.5 of o = (2i - 239) * 0.5 and of rounding
+
+        UDATASEG                        ; qwords, then dwords: aligned
+fl_c            dq ?                    ; float: c = cos(angle) (double)
+fl_s            dq ?                    ; float: s = sin(angle)
+fl_focal        dq ?                    ; float: focal = 120 / tan 30
+fl_fc           dq ?                    ; float: focal * c
+fl_fs           dq ?                    ; float: focal * s
+fl_dx           dq ?                    ; float: the column's dx = fc - o * s
+fl_dy           dq ?                    ; float: dy = fs + o * c
+fl_t0           dq ?                    ; float: the XZ hit's t
+fl_t1           dq ?                    ; float: the YZ hit's t
+fl_x            dd ?                    ; float: x
+fl_y            dd ?                    ; float: y
+fl_o2           dd ?                    ; float: 2i - (VIEW_W - 1)
+fl_num          dd ?                    ; float, the walk's: k * 64 - p
+fl_n            dd ?                    ; float: a FIST's integer
+fl_n0           dd ?                    ; float: the XZ hit's (int) cross
 dir_x           dd ?                    ; dda: fix16_16 cos(angle)
 dir_y           dd ?                    ; dda: fix16_16 sin(angle)
 ray_dx          dd ?                    ; dda: rdx, the column's direction
@@ -76,9 +106,32 @@ pov_x_lo        db ?                    ; x & 255: the texture column's base
 pov_y_lo        db ?                    ; y & 255
 east            db ?                    ; fine: the column faces east (1) or not (0)
 south           db ?                    ; fine: south (1) or not
-hx_face         db ?                    ; fine: the XZ hit's face (0: none)
+hx_face         db ?                    ; fine, float: the XZ hit's face (0: none)
+fl_pos0         db ?                    ; float: dx > 0
+fl_pos1         db ?                    ; float: dy > 0
+cw_near         dw ?                    ; float: the 387 control word as the caller set it
+cw_down         dw ?                    ; float: the same, rounding down (FIST = floor)
+far_entry       dw 2 dup (?)            ; the near entries' CALL FAR target: offset, segment
 
+; The near entries C++ calls (in .text): each calls its routine in the
+; variants segment (CODESEG variants, src/dos/raycastr.ld: the paragraphs
+; right after .text, __variants_paras from CS) far, the arguments in place.
         CODESEG
+%macro NEAR_ENTRY 2                     ; %1: the C++ name, %2: the FAR PROC
+PROC    %1
+        mov     [word far_entry],%2     ; far_entry = CS + __variants_paras : %2
+        mov     ax,cs
+        add     ax,__variants_paras
+        mov     [word far_entry+2],ax
+        call    far [far_entry]         ; %2(the same arguments)
+        RET
+ENDP    %1
+%endmacro
+        NEAR_ENTRY asm_view_dda, view_dda
+        NEAR_ENTRY asm_view_fine, view_fine
+        NEAR_ENTRY asm_view_float, view_float
+
+        CODESEG variants
 
 ; ---- both ----------------------------------------------------------------
 
@@ -154,7 +207,7 @@ ENDP    dda_axis
 ;                              const CameraTables *c, i32 x, i32 y,
 ;                              i32 angle, View *v)
 ; The POV is inside the map, 0 <= x, y < 4096.
-PROC    asm_view_dda w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:word
+PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:word
         USES    ebp, ebx, esi, edi
         mov     bx,[word angle]         ; bx = &t->...[angle] - TrigTables field
         mov     [view_angle],bx
@@ -332,7 +385,7 @@ dda_store:
         jnz     dda_column
         call    store_farthest
         RET
-ENDP    asm_view_dda
+ENDP    view_dda
 
 ; ---- fine --------------------------------------------------------------
 
@@ -501,7 +554,7 @@ ENDP    fine_length
 ; extern "C" void asm_view_fine(const WallMaps *w, const FineTables AUX *f,
 ;                               i32 x, i32 y, i32 angle, View *v)
 ; The POV is inside the map, 0 <= x, y < 4096.
-PROC    asm_view_fine w:word, f:word, x:dword, y:dword, angle:dword, v:word
+PROC    view_fine FAR w:word, f:word, x:dword, y:dword, angle:dword, v:word
         USES    ebp, ebx, esi, edi
         mov     bp,[f]                  ; fs:bp = f
         mov     ax,bp                   ; offset_ptr = &f->offset[0]
@@ -679,6 +732,234 @@ fine_column:
         jnz     fine_column
         call    store_farthest
         RET
-ENDP    asm_view_fine
+ENDP    view_fine
+
+; ---- float -------------------------------------------------------------
+
+; The walk (axis in float.cpp) of an XZ (%1 = 0: p = x, q = y, dp = dx, dq
+; = dy, xwall) or YZ (%1 = 1: p = y, q = x, dp = dy, dq = dx, ywall) ray:
+; returns al = face (0: none), edx = (int) the hit's cross, fl_t%1 = its t;
+; fl_pos%1 = dp > 0.  The 387 stack is as it was.
+%macro FLOAT_WALK 1
+PROC    float_walk%1 NEAR
+IF %1 = 0
+        fld     [qword fl_dx]           ; st0 = dp = dx
+ELSE
+        fld     [qword fl_dy]           ; st0 = dp = dy
+ENDIF
+        ftst                            ; dp against 0
+        fnstsw  ax
+        sahf                            ; ZF: dp == 0, CF: dp < 0
+        seta    [fl_pos%1]              ; fl_pos = dp > 0
+        je      @@flat                  ; dp == 0: nothing
+        fld1                            ; st0 = 1, st1 = dp
+        fdivrp  st1,st0                 ; st0 = inv = 1.0 / dp
+IF %1 = 0
+        fld     [qword fl_dy]           ; st0 = dq, st1 = inv
+ELSE
+        fld     [qword fl_dx]
+ENDIF
+        ftst                            ; dq against 0
+        fnstsw  ax
+        sahf
+        setb    dl                      ; dl = dq < 0
+IF %1 = 0
+        fild    [dword fl_y]            ; st0 = q, st1 = dq, st2 = inv
+        mov     ecx,[fl_x]              ; ecx = p
+ELSE
+        fild    [dword fl_x]
+        mov     ecx,[fl_y]
+ENDIF
+        mov     di,cx                   ; di = k = p >> 6 (dp < 0)
+        shr     di,6
+        and     ecx,CELL-1              ; num = k * 64 - p = -(p & 63)
+        neg     ecx
+        mov     ebp,-CELL               ; num's step: -64
+IF %1 = 0
+        mov     si,-1                   ; k's step in xwall[line * 64 + k]: -1
+ELSE
+        mov     si,-MAP_CELLS           ;   in ywall[k * 64 + line]: -64
+ENDIF
+        cmp     [byte fl_pos%1],0       ; dp > 0: k = (p >> 6) + 1, num = 64 - (p & 63), steps +
+        je      short @@back
+        inc     di
+        add     ecx,CELL
+        neg     ebp
+        neg     si
+@@back:
+IF %1 = 0
+        add     di,[wall_base]          ; ds:di = &xwall[k]
+ELSE
+        shl     di,6                    ; ds:di = &ywall[k * 64]
+        add     di,[wall_base]
+        add     di,WallMaps.ywall
+ENDIF
+; register map of the walk:
+;   387: st0 = q    st1 = dq    st2 = inv        ecx = num = k * 64 - p    ebp = its step +-64
+;   ds:di = &map[k * boundary stride]    si = its step    dl = dq < 0    bx = line * line stride
+@@walk: mov     [fl_num],ecx            ; t = num * inv
+        fild    [dword fl_num]
+        fmul    st0,st3
+        fld     st0                     ; c = q + t * dq: st0 = c, st1 = t
+        fmul    st0,st3
+        fadd    st0,st2
+        fldcw   [cw_down]               ; n = floor(c) (= (int) c for c >= 0)
+        fist    [dword fl_n]
+        fldcw   [cw_near]
+        mov     eax,[fl_n]              ; !(c >= 0 && c < WORLD): nothing
+        cmp     eax,WORLD
+        jae     short @@out
+        mov     bx,ax                   ; bx = line * line stride, line = n >> 6
+IF %1 = 0
+        and     bx,-CELL                ;   XZ: (n >> 6) * MAP_CELLS (MAP_CELLS = CELL)
+ELSE
+        shr     bx,6                    ;   YZ: n >> 6
+ENDIF
+        test    al,CELL-1               ; dq < 0 && c == line * 64: the cell below
+        jnz     short @@look
+        test    dl,dl
+        jz      short @@look
+        ficom   [dword fl_n]            ; c == n: on the line
+        fnstsw  ax
+        sahf
+        jne     short @@look
+IF %1 = 0
+        sub     bx,MAP_CELLS            ; --line; line < 0: nothing
+ELSE
+        sub     bx,1
+ENDIF
+        jb      short @@out
+@@look: fstp    st0                     ; st0 = t, st1 = q
+        mov     al,[bx+di]              ; f = map[line * line stride + k * boundary stride]
+        test    al,al
+        jnz     short @@hit
+        fstp    st0                     ; st0 = q
+        add     di,si                   ; ++k or --k
+        add     ecx,ebp                 ; num +-= 64
+        jmp     @@walk
+@@hit:  fstp    [qword fl_t%1]          ; the hit's t; st0 = q
+        fcompp                          ; pop q, dq, inv
+        fstp    st0
+        mov     edx,[fl_n]              ; edx = (int) cross
+        cmp     al,EDGE                 ; EDGE: nothing
+        jne     short @@ret
+        xor     al,al
+@@ret:  RET
+@@out:  fcompp                          ; pop c, t, q, dq, inv
+        fcompp
+@@flat: fstp    st0                     ; pop dp (or inv)
+        xor     al,al                   ; nothing
+        RET
+ENDP    float_walk%1
+%endmacro
+        FLOAT_WALK 0
+        FLOAT_WALK 1
+
+; extern "C" void asm_view_float(const WallMaps *w, i32 x, i32 y, i32 angle,
+;     View *v, const i16 *quarter, u64 cos_bits, u64 sin_bits, u64 focal_bits)
+; quarter: camera_tables()->quarter; the u64s: float_frame's doubles.  The
+; 387 is at 53-bit precision, rounding to nearest (the caller).
+PROC    view_float FAR w:word, x:dword, y:dword, angle:dword, v:word, quarter:word, cos_lo:dword, cos_hi:dword, sin_lo:dword, sin_hi:dword, focal_lo:dword, focal_hi:dword
+        USES    ebp, ebx, esi, edi
+        fnstcw  [cw_near]               ; cw_down = the caller's control word, RC = 01b (down)
+        mov     ax,[cw_near]
+        or      ah,4
+        mov     [cw_down],ax
+        fld     [qword cos_lo]          ; fl_c = c, fl_s = s, fl_focal = focal
+        fstp    [qword fl_c]
+        fld     [qword sin_lo]
+        fstp    [qword fl_s]
+        fld     [qword focal_lo]
+        fst     [qword fl_focal]
+        fld     st0                     ; fl_fc = focal * c
+        fmul    [qword fl_c]
+        fstp    [qword fl_fc]
+        fmul    [qword fl_s]            ; fl_fs = focal * s
+        fstp    [qword fl_fs]
+        mov     eax,[x]                 ; fl_x = x, fl_y = y
+        mov     [fl_x],eax
+        mov     eax,[y]
+        mov     [fl_y],eax
+        mov     ax,[word angle]         ; the POV's angle
+        mov     [view_angle],ax
+        mov     ax,[w]                  ; wall_base = w
+        mov     [wall_base],ax
+        mov     ax,[quarter]            ; quarter_ptr = &quarter[0]
+        mov     [quarter_ptr],ax
+        mov     ax,[v]                  ; slice_ptr = &v->slice[0]
+        mov     [slice_ptr],ax
+        mov     [word farthest],0       ; farthest = 0
+        mov     [dword fl_o2],1-VIEW_W  ; 2i - (VIEW_W - 1), i = 0
+; each column: D = (fc - o * s, fs + o * c), the two walks, the nearer hit
+float_column:
+        fild    [dword fl_o2]           ; o = (2i - (VIEW_W - 1)) * 0.5
+        fmul    [qword half]
+        fld     st0                     ; dx = fc - o * s
+        fmul    [qword fl_s]
+        fsubr   [qword fl_fc]
+        fstp    [qword fl_dx]
+        fmul    [qword fl_c]            ; dy = fs + o * c
+        fadd    [qword fl_fs]
+        fstp    [qword fl_dy]
+        call    float_walk0             ; hx: XZ
+        mov     [hx_face],al
+        mov     [fl_n0],edx
+        call    float_walk1             ; hy: YZ; bl = hy.face, bh = hx.face
+        mov     bl,al
+        mov     bh,[hx_face]
+        test    bh,bh                   ; on_x = hx.face && (!hy.face || hx.t <= hy.t)
+        jz      short @@hy
+        test    bl,bl
+        jz      short @@hx
+        fld     [qword fl_t0]           ; hx.t against hy.t
+        fcomp   [qword fl_t1]
+        fnstsw  ax
+        sahf
+        ja      short @@hy              ; hx.t > hy.t: YZ
+@@hx:   mov     bl,bh                   ; style = hx.face, side 0
+        xor     bh,bh
+        mov     dl,[byte fl_n0]         ; col = cross & 63, !(dx > 0): 63 - col
+        and     dl,TEX-1
+        cmp     [byte fl_pos0],0
+        jne     short @@xcol
+        xor     dl,TEX-1
+@@xcol: fld     [qword fl_t0]           ; st0 = t
+        jmp     short @@perp
+@@hy:   test    bl,bl                   ; no hit at all
+        jz      short @@void
+        mov     bh,1                    ; style = hy.face, side 1
+        and     dl,TEX-1                ; col = cross & 63, dy > 0: 63 - col
+        cmp     [byte fl_pos1],0
+        je      short @@ycol
+        xor     dl,TEX-1
+@@ycol: fld     [qword fl_t1]           ; st0 = t
+@@perp: fmul    [qword fl_focal]        ; d = (int)(t * focal + 0.5) (>= 0), clamped
+        fadd    [qword half]
+        fldcw   [cw_down]
+        fistp   [dword fl_n]
+        fldcw   [cw_near]
+        mov     esi,[fl_n]
+        call    clamp_distance
+        jmp     short @@angle
+@@void: xor     bx,bx                   ; nothing: style 0, side 0, texcol 0, d = MAX_DISTANCE - 1
+        xor     dl,dl
+        mov     si,MAX_DISTANCE-1
+@@angle:
+        mov     di,[quarter_ptr]        ; qa = angle + quarter[i], wrapped to 0..ANGLES-1
+        mov     ax,[di]
+        add     ax,[view_angle]
+        jns     short @@pos
+        add     ax,ANGLES
+@@pos:  cmp     ax,ANGLES
+        jl      short @@qa
+        sub     ax,ANGLES
+@@qa:   call    store_slice
+        add     [word quarter_ptr],2    ; ++i
+        add     [dword fl_o2],2
+        cmp     [dword fl_o2],VIEW_W+1  ; i < VIEW_W: 2i - (VIEW_W - 1) < VIEW_W + 1
+        jl      float_column
+        call    store_farthest
+        RET
+ENDP    view_float
 
         END

@@ -17,8 +17,9 @@ set(DOS_OBJ_DIR ${CMAKE_BINARY_DIR}/dos)
 file(MAKE_DIRECTORY ${DOS_OBJ_DIR})
 
 # FLOAT files are compiled for the 387 (without -mno-80387); they must not
-# call a maths library (the link has none) nor pass doubles to other files.
-set(DOS_FLOAT_CXXFLAGS ${DOS_CXXFLAGS})
+# call a maths library (the link has none) nor pass doubles to other files,
+# and round each operation once (-ffp-contract=off, src/variants/float.cpp).
+set(DOS_FLOAT_CXXFLAGS ${DOS_CXXFLAGS} -ffp-contract=off)
 list(REMOVE_ITEM DOS_FLOAT_CXXFLAGS -mno-80387)
 
 # COLD files run once or between frames (parsing, the report, /SELFTEST, DOS

@@ -67,6 +67,11 @@ u32 clock(); // 1193182 Hz (PIT), for stage timing
 
 // ---- the machine ------------------------------------------------------------
 bool has_fpu(); // a 387 (or 287) answers FNINIT/FNSTSW
+// x87 precision control to 53 bits (double) and rounding to nearest, so that
+// every x87 + - * / rounds as the host's SSE2 double does (the float
+// variant); returns the control word fpu_restore gives back.  Host: no-op.
+u16 fpu_double();
+void fpu_restore(u16 control);
 
 // ---- leaving ----------------------------------------------------------------
 void begin();                                     // first thing: note the machine state to give back

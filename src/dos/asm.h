@@ -30,6 +30,10 @@ void asm_gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
 // asm/variants.asm: the precision variants' GenViews
 void asm_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
 void asm_view_dda(const WallMaps *w, const TrigTables AUX *t, const CameraTables *c, i32 x, i32 y, i32 angle, View *v);
+// the 387 at 53-bit precision, rounding to nearest (plat::fpu_double); the
+// u64s are float_frame's doubles, quarter camera_tables()->quarter
+void asm_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, const i16 *quarter, u64 cos_bits, u64 sin_bits,
+                    u64 focal_bits);
 void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
 void asm_fill_floor_ceiling(u8 FRAME *screen, i32 top, i32 bottom, u8 ceiling, u8 floor);
 void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);

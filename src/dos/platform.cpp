@@ -452,6 +452,19 @@ bool has_fpu()
     return (sw & 0xFF) == 0;
 }
 
+// Precision control (bits 8-9) 10b = 53 bits, rounding control (10-11) 00b
+// = to nearest; the exception masks stay as they were.
+u16 fpu_double()
+{
+    u16 old, cw;
+    __asm__ volatile("fnstcw %0" : "=m"(old));
+    cw = (u16)((old & ~0x0F00) | 0x0200);
+    __asm__ volatile("fldcw %0" : : "m"(cw));
+    return old;
+}
+
+void fpu_restore(u16 control) { __asm__ volatile("fldcw %0" : : "m"(control)); }
+
 // ---- starting and leaving -------------------------------------------------------
 // Int 0 and 6 (asm_divide_isr, asm_opcode_isr), 1Bh, 23h and 24h taken
 // (asm_break_isr, asm_crit_isr); DOS's BREAK check off, so

@@ -2,6 +2,8 @@
  * nasm -t -f elf32) into a DOS MZ .EXE in the small model:
  *
  *   CS            -> .text  (<= 64 KB, IP = 0 is the start.asm stub)
+ *   CS + __variants_paras -> .variants (<= 64 KB): asm/variants.asm's
+ *                    GenViews, called far from their near entries in .text
  *   SS = DS = ES  -> DGROUP: null guard, .rodata, .data, .bss, stack
  *   int 21h/48h   -> every larger table, texture and buffer (src/dos/)
  *
@@ -46,9 +48,18 @@ SECTIONS
     . = ALIGN(16);
   }
   __text_size = SIZEOF(.text);
-  __mz_ss     = __text_size / 16;       /* DGROUP paragraph, after code     */
+  __variants_paras = __text_size / 16;  /* its segment, paragraphs from CS  */
 
-  .data 0 : AT(MZ_HDR + __text_size)
+  .variants 0 : AT(MZ_HDR + __text_size)
+  {
+    *(.variants)
+    . = ALIGN(16);
+  }
+  __variants_size = SIZEOF(.variants);
+  __code_size = __text_size + __variants_size;
+  __mz_ss     = __code_size / 16;       /* DGROUP paragraph, after code     */
+
+  .data 0 : AT(MZ_HDR + __code_size)
   {
     /* 16 bytes at DS:0 so that no object has the address nullptr */
     __null_guard = .;
@@ -76,7 +87,7 @@ SECTIONS
     __stack_top = .;
   }
 
-  __file_size   = MZ_HDR + __text_size + __data_size;
+  __file_size   = MZ_HDR + __code_size + __data_size;
   __mz_cblp     = __file_size % 512;
   __mz_cp       = (__file_size + 511) / 512;
   __mz_minalloc = (__stack_top - __data_size + 15) / 16;
@@ -88,5 +99,6 @@ SECTIONS
 }
 
 ASSERT(__text_size <= 0x10000, "code segment larger than 64 KB")
+ASSERT(__variants_size <= 0x10000, "variants segment larger than 64 KB")
 ASSERT(__stack_top <= 0xFFF0,  "DGROUP (data + bss + stack) larger than 64 KB")
 ASSERT(_start == 0,            "start.asm must be first in .text")

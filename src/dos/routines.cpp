@@ -2,6 +2,7 @@
 #include "render/routines.h"
 #include "dos/asm.h"
 #include "dos/scale.h"
+#include "platform.h"
 #include "render/present.h"
 
 // Every number layout.inc gave the asm (tools/layout, built for the host
@@ -20,6 +21,7 @@ static_assert(__builtin_offsetof(TrigTables, xstep_y) == 2 * ANGLES * 4 &&
                   __builtin_offsetof(TrigTables, view_cos) == 6 * ANGLES * 4,
               "TrigTables layout");
 static_assert(STYLES * TEXTURE_BYTES == 0x10000 && TEX == 64, "asm_draw_walls: texture offsets");
+static_assert(MAP_CELLS == CELL, "asm_view_float: line * MAP_CELLS is n & -CELL");
 
 namespace {
 // The render plan's drawers (effects.h); the textured ones fall back to C++
@@ -33,6 +35,14 @@ void textured_asm(const View *v, const HeightTables *h, const WallPaint *p)
 void dda_asm(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
 {
     asm_view_dda(w, t, camera_tables(), x, y, angle, v);
+}
+
+void float_asm(const WallMaps *w, i32 x, i32 y, i32 angle, View *v)
+{
+    FloatFrame f = float_frame(angle);
+    u16 control = plat::fpu_double();
+    asm_view_float(w, x, y, angle, v, camera_tables()->quarter, f.cos_bits, f.sin_bits, f.focal_bits);
+    plat::fpu_restore(control);
 }
 
 #ifndef RC_NO_EFFECTS
@@ -58,12 +68,10 @@ void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 #endif
 } // namespace
 
-// float has no asm (docs/accuracy.md: bit-exact x87 would copy clang's
-// spills, and the code segment has no room): its C++ serves both sets.
 const Routines FAST_ROUTINES = {asm_gen_view,
                                 asm_view_fine,
                                 dda_asm,
-                                view_float,
+                                float_asm,
                                 asm_fill_floor_ceiling,
                                 asm_blit,
                                 asm_present_view,

@@ -158,6 +158,8 @@ u32 ticks() { return 0; }
 u32 clock() { return 0; }
 
 bool has_fpu() { return true; }
+u16 fpu_double() { return 0; } // SSE2 doubles: IEEE double already
+void fpu_restore(u16) {}
 void begin() {}
 
 void end()

@@ -1,5 +1,5 @@
 // variants.cpp -- the seed, fine and dda variants of variants.h (float:
-// variant_float.cpp) and their wiring into the engine.
+// float.cpp) and their wiring into the engine.
 #include "variants/variants.h"
 #include "base/checked.h"
 
@@ -345,7 +345,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
     }
 }
 
-// The float variant's Slice.angle (variant_float.cpp has no tables).
+// The float variant's Slice.angle (float.cpp has no tables).
 i32 variant_quarter_offset(int i) { return camera_tables()->quarter[i]; }
 
 void view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v)

@@ -8,7 +8,7 @@
 //   fine   1/16 degree tables with a half-step offset (no 0 or infinite
 //          entry), rays atan-spaced (even on the projection plane)
 //   dda    grid DDA with a direction vector and a camera plane, 16.16
-//   float  x87 double precision (src/variants/float.cpp)
+//   float  IEEE double, + - * / only (src/variants/float.cpp)
 #pragma once
 #include "render/cast.h"
 #include "base/text.h"
@@ -39,7 +39,15 @@ i32 atan_column(int i, i32 per_turn);
 void gen_view_seed(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v, i32 *raw);
 void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v, i32 *raw);
 void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v, i32 *raw);
-void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *raw); // variant_float.cpp
+void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *raw); // float.cpp
+
+// float's frame constants as the bits of doubles, which the files built
+// without the 387 only hand on (to asm_view_float): the view angle's cos and
+// sin (sin_cos_q62 rounded to 2^-52) and the focal length 120 / tan 30.
+struct FloatFrame {
+    u64 cos_bits, sin_bits, focal_bits;
+};
+FloatFrame float_frame(i32 angle); // float.cpp
 
 // dda's and float's Slice.angle: pov + this, the nearest 1/4 degree of
 // atan((i - 119.5) / focal).

@@ -100,7 +100,7 @@ test("forms: widths, memory operands and stack traffic", () => {
 });
 
 test("a form the table does not know is flagged, not silently priced", () => {
-  const f = ins({ ip: 0x100, dis: "fld  st(1)", bytes: "D9 C1" });
+  const f = ins({ ip: 0x100, dis: "fsin", bytes: "D9 FE" });
   const c = cost(f, after(f), SX, full(SX));
   assert.equal(c.known, false);
 });
@@ -111,4 +111,14 @@ test("a disassembly cut at 30 characters still has its immediate operand", () =>
   const c = cost(a, after(a), SX, full(SX));
   assert.equal(c.known, true);
   assert.equal(c.base, 2 + 1);   // mov m,i with base and index
+});
+
+test("an x87 load of a double: the 387's 25 clocks and four SX bus cycles", () => {
+  const a = ins({ ip: 0x100, dis: "fldq [9F34]", res: "ds:[9F34]=00000000", bytes: "DD 06 34 9F" });
+  const c = cost(a, after(a), SX, full(SX));
+  assert.equal(c.known, true);
+  assert.equal(c.base, 25);
+  assert.equal(c.clocks, 25 + 4 * 3 - 2); // 8 bytes: four 3-clock cycles instead of one 2-clock one
+  const r = ins({ ip: 0x100, dis: "fmul st(3)", bytes: "D8 CB" });
+  assert.equal(cost(r, after(r), SX, full(SX)).base, 43);
 });

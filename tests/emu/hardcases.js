@@ -3,7 +3,9 @@
 // from the same generator (tools/accuracy/hard_cases.h: scene_sample, 40 POVs
 // over FIG1, DEMO and HARD and every kind), cast by RAYCASTR.EXE with the asm
 // GenView (the default) and with the C++ one (/C): each /VIEW must be the one
-// raycastr-host writes, byte for byte.
+// raycastr-host writes, byte for byte.  Every other case also with /P:float
+// (its 387 asm and its C++, IEEE double at 53-bit precision) against the
+// host's /P:float (SSE2 double).
 //   node hardcases.js RAYCASTR.EXE DATA_DIR RAYCASTR-HOST ACCURACY
 "use strict";
 const { test } = require("node:test");
@@ -31,12 +33,20 @@ test("hardcases", async (t) => {
   assert.equal(new Set(cases.map((c) => c.kind)).size, KINDS, "every kind");
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "hardcases-"));
   const runs = [];
-  cases.forEach((c, n) => { // the host's one cast (C++) is what both DOS paths must give
-    const out = path.join(tmp, `H${n}.TXT`);
-    execFileSync(host, [`data/${c.scene}`, `/POV:${c.pov}`, `/VIEW:${out}`], { cwd: path.dirname(data) });
-    const expected = fs.readFileSync(out);
+  const hostView = (c, n, variant) => { // the host's one cast (C++) is what both DOS paths must give
+    const out = path.join(tmp, `H${n}${variant ? "F" : ""}.TXT`);
+    execFileSync(host, [`data/${c.scene}`, `/POV:${c.pov}`, ...(variant ? [variant] : []), `/VIEW:${out}`],
+      { cwd: path.dirname(data) });
+    return fs.readFileSync(out);
+  };
+  cases.forEach((c, n) => {
+    const expected = hostView(c, n, "");
     for (const p of ["", "/C"]) runs.push({ ...c, p, expected, file: `V${runs.length}.TXT` });
+    if (n % 2) return;
+    const floatView = hostView(c, n, "/P:float");
+    for (const p of ["/P:float", "/P:float /C"]) runs.push({ ...c, p, expected: floatView, file: `V${runs.length}.TXT` });
   });
+  assert.ok(runs.some((r) => r.p === "/P:float") && runs.some((r) => r.p === "/P:float /C"), "float, asm and C++");
   const cmd = (r) => `RAYCASTR.EXE DATA\\${r.scene} /POV:${r.pov} ${r.p} /VIEW:${r.file}`;
   const [first, ...rest] = runs;
   const res = await harness.run({ exe, data, cycles: "fixed 50000", timeoutMs: 100000,

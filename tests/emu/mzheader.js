@@ -26,7 +26,7 @@ test("mzheader", () => {
   const buf = fs.readFileSync(exe);
   const h = header(buf);
   const sym = mapSymbols(fs.readFileSync(map, "utf8"));
-  const need = ["__stack_top", "__data_size", "__text_size"];
+  const need = ["__stack_top", "__data_size", "__text_size", "__code_size", "__variants_paras"];
   assert.ok(need.every((n) => n in sym), `map defines ${need.join(" ")}`);
   assert.ok(h.e_magic === 0x5a4d, "signature MZ");
   assert.ok(h.e_cp === Math.ceil(buf.length / 512) && h.e_cblp === buf.length % 512,
@@ -35,8 +35,9 @@ test("mzheader", () => {
   assert.ok(h.e_cparhdr === 2, "header is 2 paragraphs");
   assert.ok(h.e_ip === 0 && h.e_cs === 0, `entry CS:IP = ${h.e_cs}:${h.e_ip} is 0:0`);
   const image = buf.length - h.e_cparhdr * 16;
-  assert.ok(image === sym.__text_size + sym.__data_size, `load image ${image} = text + data`);
-  assert.ok(h.e_ss * 16 === sym.__text_size, `SS ${h.e_ss} is the paragraph after the code`);
+  assert.ok(image === sym.__code_size + sym.__data_size, `load image ${image} = code (.text, .variants) + data`);
+  assert.ok(sym.__variants_paras * 16 === sym.__text_size, "the variants segment starts right after .text");
+  assert.ok(h.e_ss * 16 === sym.__code_size, `SS ${h.e_ss} is the paragraph after the code`);
   assert.ok(h.e_sp === sym.__stack_top, `SP ${h.e_sp} = __stack_top`);
   assert.ok(h.e_ss * 16 + h.e_sp <= image + h.e_minalloc * 16, "SS:SP inside load image + minalloc");
   assert.ok(h.e_minalloc * 16 >= sym.__stack_top - sym.__data_size,

@@ -30,9 +30,7 @@ const [fx, fy, fdeg] = acc.frame;
 
 // ---- 2. bench ---------------------------------------------------------------
 // One variant on one path ("asm": the default, "C++": /C) on both meters.
-// float has no asm (docs/accuracy.md says why): /P:float is its C++ either way.
 const PATHS = { asm: "", "C++": " /C" };
-const paths = (v) => Object.entries(PATHS).filter(([p]) => v !== "float" || p === "C++");
 async function bench(v, sw) {
   const r = await harness.run({ exe: path.join(build, "RAYCASTR.EXE"), data: path.join(build, "data"),
     args: `/BENCH${frames ? ` /FRAMES:${frames}` : ""} /P:${v}${sw}`, cycles: "fixed 3000", timeoutMs: 600000 });
@@ -80,16 +78,15 @@ function crop(v, marks) {
 // variant, asm filled, C++ (/C) open, the two joined; the key names them.
 function plot(cost, err, file, ylabel) {
   const dat = path.join(build, `accuracy_${file}.dat`);
-  const asm = (v, k) => (cost[v].asm ? cost[v].asm[k] : "NaN");
-  fs.writeFileSync(dat, VARIANTS.map((v, n) => [n, v, asm(v, "fps"), cost[v]["C++"].fps, asm(v, "model"), cost[v]["C++"].model, err(v)].join(" ")).join("\n") + "\n");
+  fs.writeFileSync(dat, VARIANTS.map((v, n) => [n, v, cost[v].asm.fps, cost[v]["C++"].fps, cost[v].asm.model, cost[v]["C++"].model, err(v)].join(" ")).join("\n") + "\n");
   const colours = ["#c00000", "#008000", "#0000c8", "#a000a0"];
   const panel = (title, a, c) => [
     `set title "${title}"`,
     ...VARIANTS.map((v, n) => `set style line ${n + 1} lc rgb "${colours[n]}" lw 2 pt 7 ps 1.6`),
     ...VARIANTS.map((v, n) => `set style line ${n + 11} lc rgb "${colours[n]}" lw 2 pt 6 ps 1.6`),
     "plot " + VARIANTS.map((v, n) => [
-      ...(cost[v].asm ? [`'${dat}' every ::${n}::${n} using ${a}:7 with points ls ${n + 1} title "${v} asm"`,
-        `'${dat}' every ::${n}::${n} using (column(${a})):7:(column(${c}) - column(${a})):(0) with vectors nohead ls ${n + 1} notitle`] : []),
+      `'${dat}' every ::${n}::${n} using ${a}:7 with points ls ${n + 1} title "${v} asm"`,
+      `'${dat}' every ::${n}::${n} using (column(${a})):7:(column(${c}) - column(${a})):(0) with vectors nohead ls ${n + 1} notitle`,
       `'${dat}' every ::${n}::${n} using ${c}:7 with points ls ${n + 11} title "${v} /C"`].join(", ")).join(", "),
   ];
   const script = [
@@ -114,7 +111,7 @@ async function main() {
   if (!process.argv.includes("--no-bench")) {
     for (const v of VARIANTS.filter((n) => !only || n === only)) {
       cost[v] = {};
-      for (const [p, sw] of paths(v)) {
+      for (const [p, sw] of Object.entries(PATHS)) {
         cost[v][p] = { ...(await bench(v, sw)), model: model(v, sw) };
         console.error(`${v} ${p}: ${cost[v][p].fps} f/s (cast ${cost[v][p].cast} ms), 386SX-20 model ${cost[v][p].model} f/s`);
       }
@@ -133,9 +130,8 @@ async function main() {
   const seed = cost.seed.asm;
   const speed = (v) => {
     const a = cost[v].asm, c = cost[v]["C++"], pct = (x, y) => `${((x / y - 1) * 100).toFixed(1)} %`;
-    const na = "no asm";
-    return `| \`${v}\` | ${a ? a.fps.toFixed(2) : na} | ${c.fps.toFixed(2)} | ${a ? a.cast.toFixed(2) : na} | ${c.cast.toFixed(2)} | ${pct((a || c).fps, seed.fps)} | ` +
-      `${a ? a.model.toFixed(2) : na} | ${c.model.toFixed(2)} | ${pct((a || c).model, seed.model)} |`;
+    return `| \`${v}\` | ${a.fps.toFixed(2)} | ${c.fps.toFixed(2)} | ${a.cast.toFixed(2)} | ${c.cast.toFixed(2)} | ${pct(a.fps, seed.fps)} | ` +
+      `${a.model.toFixed(2)} | ${c.model.toFixed(2)} | ${pct(a.model, seed.model)} |`;
   };
   const tmpl = fs.readFileSync(path.join(__dirname, "accuracy.md.in"), "utf8");
   const table = ["| variant | wrong style (strict) | see-through | spikes | texcol err max / mean | distance err max / mean (units) | relative max / mean | height err px max / mean (columns off) | vs ideal camera: height px max / mean | >32-bit |",

@@ -16,6 +16,9 @@
 //           data bus, two-clock bus cycles; a 32-bit operand takes two.
 //   PRM486  Intel i486 Microprocessor Programmer's Reference Manual (1990),
 //           instruction clock counts (cache hit); HelpPC's 486 column.
+//   387     Intel 387 DX Math CoProcessor data sheet (240448, 1989), the
+//           instruction set table's clock counts (a range: its midpoint),
+//           and the i486 PRM's floating-point clock counts (x87 below).
 // Everything else (wait states, ISA VGA write time, 486 cache misses,
 // DOSBox callbacks) is an assumption of MACHINES and is stated in the docs.
 "use strict";
@@ -71,6 +74,76 @@ const T = {
   cmps:  { one: [[10, 0], [8, 0]], rep: [[5, 9], [7, 7]], src: "PRM386/PRM486 CMPS, REPE CMPS" },
   scas:  { one: [[7, 0], [6, 0]], rep: [[5, 8], [7, 5]], src: "PRM386/PRM486 SCAS, REPE SCAS" },
 };
+// The x87 forms (the 387 beside a 386, the 486's own unit), [387, 486] by
+// operand: st (register), m32r m64r m80r (real), m16i m32i m64i (integer).
+// The 386 waits for each: the 387's time is charged in full, and its memory
+// operand's bus cycles on top (an SX moves a double in four).
+const X87 = {
+  fld:    { st: [14, 4], m32r: [20, 3], m64r: [25, 3], m80r: [44, 6] },
+  fild:   { m16i: [63, 14], m32i: [49, 11], m64i: [62, 11] },
+  fst:    { st: [11, 3], m32r: [44, 7], m64r: [45, 8] },
+  fstp:   { st: [12, 3], m32r: [44, 7], m64r: [45, 8], m80r: [53, 6] },
+  fist:   { m16i: [89, 32], m32i: [86, 32] },
+  fistp:  { m16i: [89, 32], m32i: [86, 32], m64i: [89, 32] },
+  fadd:   { st: [29, 10], m32r: [28, 10], m64r: [33, 10], m16i: [74, 22], m32i: [64, 22] },
+  faddp:  { st: [27, 10] },
+  fsub:   { st: [32, 10], m32r: [28, 10], m64r: [32, 10], m16i: [74, 22], m32i: [64, 22] },
+  fsubp:  { st: [30, 10] },
+  fmul:   { st: [43, 16], m32r: [31, 11], m64r: [45, 14], m16i: [82, 23], m32i: [72, 22] },
+  fmulp:  { st: [43, 16] },
+  fdiv:   { st: [88, 73], m32r: [89, 73], m64r: [94, 73], m16i: [137, 85], m32i: [125, 84] },
+  fdivp:  { st: [91, 73] },
+  fcom:   { st: [24, 4], m32r: [26, 4], m64r: [31, 4], m16i: [73, 18], m32i: [60, 16] },
+  fcompp: { st: [26, 5] },
+  fucom:  { st: [24, 4] },
+  fucompp:{ st: [26, 5] },
+  ftst:   { st: [28, 4] },
+  fxch:   { st: [18, 4] },
+  fld1:   { st: [24, 4] },
+  fldz:   { st: [20, 4] },
+  fnstsw: { st: [13, 3], m16i: [15, 3] },
+  fnstcw: { m16i: [15, 3] },
+  fldcw:  { m16i: [19, 4] },
+  fninit: { st: [33, 17] },
+};
+const X87_SRC = "387 (Intel 387 DX data sheet 240448, range midpoints; i486 PRM)";
+// Which x87 operation and operand an instruction is, from its bytes (ESC
+// D8..DF and the ModR/M byte: DOSBox's disassembly of them varies), with
+// the memory width; null if not one the table names.  A "p" or "r" variant
+// (fcomp, fsubr, fdivrp ...) costs what its plain form does.
+const ARITH = ["fadd", "fmul", "fcom", "fcom", "fsub", "fsub", "fdiv", "fdiv"];
+function x87Of(ins) {
+  const b = ins.bytes, at = ins.pre.count, esc = b[at], modrm = b[at + 1];
+  if (esc < 0xd8 || esc > 0xdf || modrm === undefined) return null;
+  const reg = (modrm >> 3) & 7, n = esc - 0xd8;
+  if (modrm < 0xc0) { // memory
+    const mem = [
+      [ARITH[reg], "m32r", 32],
+      [["fld", null, "fst", "fstp", null, "fldcw", null, "fnstcw"][reg], ["m32r", null, "m32r", "m32r", null, "m16i", null, "m16i"][reg], reg >= 5 ? 16 : 32],
+      [ARITH[reg], "m32i", 32],
+      [["fild", null, "fist", "fistp", null, "fld", null, "fstp"][reg], reg >= 5 ? "m80r" : "m32i", reg >= 5 ? 80 : 32],
+      [ARITH[reg], "m64r", 64],
+      [["fld", null, "fst", "fstp", null, null, null, "fnstsw"][reg], reg === 7 ? "m16i" : "m64r", reg === 7 ? 16 : 64],
+      [ARITH[reg], "m16i", 16],
+      [["fild", null, "fist", "fistp", null, "fild", null, "fistp"][reg], reg >= 5 ? "m64i" : "m16i", reg >= 5 ? 64 : 16],
+    ][n];
+    return mem[0] ? { op: mem[0], operand: mem[1], width: mem[2], write: /^fst|^fist|^fnst/.test(mem[0]) } : null;
+  }
+  const r = modrm & 7;
+  if (n === 0 || n === 4) return { op: ARITH[reg], operand: "st" };
+  if (n === 6) return { op: modrm === 0xd9 ? "fcompp" : ARITH[reg] + (reg === 2 || reg === 3 ? "" : "p"), operand: "st" };
+  if (n === 1) {
+    if (reg === 0) return { op: "fld", operand: "st" };
+    if (reg === 1) return { op: "fxch", operand: "st" };
+    return { op: { 0xe4: "ftst", 0xe8: "fld1", 0xee: "fldz" }[modrm] || null, operand: "st" };
+  }
+  if (n === 5) return { op: [null, null, "fst", "fstp", "fucom", "fucom"][reg] || null, operand: "st" };
+  if (n === 2 && modrm === 0xe9) return { op: "fucompp", operand: "st" };
+  if (n === 3 && modrm === 0xe3) return { op: "fninit", operand: "st" };
+  if (n === 7 && modrm === 0xe0) return { op: "fnstsw", operand: "st" };
+  return { op: null, operand: "st" };
+}
+
 // Multiply: the 386 ends early by the multiplier's top bit (PRM386 MUL/IMUL
 // note: 9 if it is 0, else max(ceil(log2 |m|), 3) + 6, capped at 14/22/38 for
 // 8/16/32 bits; +3 from memory); the 486 is 13..18/26/42, taken at its top.
@@ -176,6 +249,11 @@ function formOf(ins) {
     cls = mnem; sub = kinds.length > 1 && mnem === "imul" ? kinds.slice(0, 2).join("") : kinds[0];
     operandMem(true, false);
   } else if (mnem === "callback") { cls = "callback"; sub = ""; }
+  else if (/^f/.test(mnem)) {
+    const x = x87Of(ins);
+    cls = "x87"; sub = x && x.op ? `${x.op} ${x.operand}` : "unknown";
+    if (x && x.width) { width = x.width; mem.push({ seg: memSeg, width: x.width, read: !x.write, write: x.write }); }
+  }
   return { cls, mnem, sub, kinds, width, mem, rep: !!sm && ins.pre.rep };
 }
 
@@ -228,6 +306,10 @@ function baseClocks(ins, form, cpu, taken, n, next) {
     return { clocks, src: MULDIV_SRC };
   }
   if (form.cls === "callback") return { clocks: 0, src: "DOSBox callback (a native BIOS/DOS service): MACHINES.service" };
+  if (form.cls === "x87") {
+    const [op, operand] = form.sub.split(" "), pair = X87[op] && X87[op][operand];
+    return pair ? { clocks: pair[c], src: X87_SRC } : { clocks: null, src: `unknown x87 form ${form.sub}` };
+  }
   if (!row) return { clocks: null, src: "unknown form" };
   if (row.one) {
     const [fixed, per] = row[form.sub][c];
