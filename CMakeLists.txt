@@ -44,11 +44,9 @@ add_subdirectory(tools/accuracy)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
-# Run once, between frames or only to call the stages' routines (game.cpp,
-# engine.cpp), built for size (cmake/dos.cmake COLD).
+# Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
-    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/game/game.cpp
-    src/render/engine.cpp)
+    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS
