@@ -2,7 +2,8 @@
 // machine, per stage, per routine and per instruction form, without keeping
 // the trace (a /C frame is about 270,000 instructions).
 //
-// Routines come from the link map (offsets in the code segment); code
+// Routines come from the link map (offsets in the code segment, and in the
+// variants' segment that follows it: asm/variants.asm, called far); code
 // executing in other segments above the program is the compiled scalers,
 // which the program generates at run time into DOS-allocated segments.
 // Stages are *dynamic extents*: from the entry of a stage's root routine
@@ -19,7 +20,7 @@ const { MACHINES, cost, dosboxCycles, formKey } = require("./costs");
 // Stage roots by symbol name (the C++ and the asm set both; a rename in src/
 // or asm/ must be followed here -- report.js fails if a stage has no root).
 const STAGE_ROOTS = {
-  cast: /^(asm_gen_view|gen_view(_fine|_dda|_float)?\()/,
+  cast: /^(asm_gen_view|asm_view_(fine|dda|float)|gen_view(_fine|_dda|_float)?\()/,
   fill: /^(asm_fill_floor_ceiling|fill_floor_ceiling\()/,
   walls: /^(walls_(textured|textured_lit|flat|flat_lit)\(|\(anonymous namespace\)::(textured|textured_lit|flat|flat_lit)_asm\()/,
   present: /^present_frame\(/,
@@ -28,14 +29,24 @@ const FRAME_MARK = /^render_frame\(/;
 const STAGES = ["cast", "fill", "walls", "present", "other"];
 
 // [{addr, name}] sorted: the .text output section's input sections (named by
-// their demangled function, or by object file for asm) and global symbols.
+// their demangled function, or by object file for asm) and global symbols;
+// its `variants` property the same for the .variants section, with `paras`,
+// that segment's distance from CS (__variants_paras), or null without one.
 function readMap(text) {
-  const out = [];
-  let inText = false, pending = null;
+  const out = [], variants = [];
+  let inText = false, inVariants = false, pending = null, paras = null;
   for (const line of text.split("\n")) {
-    if (/^\.\S/.test(line)) inText = /^\.text\s/.test(line);
-    if (!inText) continue;
+    if (/^\.\S/.test(line)) { inText = /^\.text\s/.test(line); inVariants = /^\.variants\s/.test(line); }
     let m;
+    if ((m = line.match(/^\s+0x([0-9a-f]+)\s+__variants_paras = /))) paras = parseInt(m[1], 16);
+    if (inVariants) {
+      if ((m = line.match(/^ \.variants\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S+)\s*$/)))
+        add(variants, ".variants", parseInt(m[1], 16), parseInt(m[2], 16), m[3]);
+      else if ((m = line.match(/^\s+0x([0-9a-f]+)\s{10,}([A-Za-z_].*\S)\s*$/)) && !/=/.test(m[2]))
+        variants.push({ addr: parseInt(m[1], 16), name: m[2], sym: true });
+      continue;
+    }
+    if (!inText) continue;
     if ((m = line.match(/^ (\.text\.\S+|\.text|\.startup)(?:\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S+))?\s*$/))) {
       pending = m[1];
       if (m[2]) { add(out, pending, parseInt(m[2], 16), parseInt(m[3], 16), m[4]); pending = null; }
@@ -47,7 +58,10 @@ function readMap(text) {
     }
   }
   demangle(out);
-  out.sort((a, b) => a.addr - b.addr || (a.sym ? 1 : 0) - (b.sym ? 1 : 0));
+  const byAddr = (a, b) => a.addr - b.addr || (a.sym ? 1 : 0) - (b.sym ? 1 : 0);
+  out.sort(byAddr);
+  out.variants = variants.sort(byAddr);
+  out.variants.paras = variants.length ? paras : null;
   return out;
 }
 function add(out, section, addr, size, obj) {
@@ -113,6 +127,8 @@ class Aggregator {
   }
   routineOf(ins) {
     if (ins.cs === this.progCS) return routineAt(this.map, ins.ip);
+    const v = this.map.variants;
+    if (v && v.paras !== null && ins.cs === this.progCS + v.paras) return routineAt(v, ins.ip);
     if (ins.cs > this.progCS && ins.cs < 0xa000) return `compiled scalers (seg ${ins.cs.toString(16).toUpperCase()})`;
     return ins.cs >= 0xc000 ? "BIOS (DOSBox callbacks)" : "DOS";
   }

@@ -16,9 +16,13 @@
 //           data bus, two-clock bus cycles; a 32-bit operand takes two.
 //   PRM486  Intel i486 Microprocessor Programmer's Reference Manual (1990),
 //           instruction clock counts (cache hit); HelpPC's 486 column.
-//   387     Intel 387 DX Math CoProcessor data sheet (240448, 1989), the
+//   387     Intel 387 DX Math CoProcessor data sheet (240448), the
 //           instruction set table's clock counts (a range: its midpoint),
-//           and the i486 PRM's floating-point clock counts (x87 below).
+//           and the i486 PRM's floating-point clock counts (x87 below), as
+//           86Box tabulates both (src/cpu/x87_timings.c, x87_timings_387
+//           and x87_timings_486); checked entry by entry against it
+//           (it prices fsub and the popping forms as fadd: the 387 figures
+//           for those are the data sheet's own).
 // Everything else (wait states, ISA VGA write time, 486 cache misses,
 // DOSBox callbacks) is an assumption of MACHINES and is stated in the docs.
 "use strict";
@@ -85,10 +89,10 @@ const X87 = {
   fstp:   { st: [12, 3], m32r: [44, 7], m64r: [45, 8], m80r: [53, 6] },
   fist:   { m16i: [89, 32], m32i: [86, 32] },
   fistp:  { m16i: [89, 32], m32i: [86, 32], m64i: [89, 32] },
-  fadd:   { st: [29, 10], m32r: [28, 10], m64r: [33, 10], m16i: [74, 22], m32i: [64, 22] },
-  faddp:  { st: [27, 10] },
-  fsub:   { st: [32, 10], m32r: [28, 10], m64r: [32, 10], m16i: [74, 22], m32i: [64, 22] },
-  fsubp:  { st: [30, 10] },
+  fadd:   { st: [29, 14], m32r: [28, 14], m64r: [33, 14], m16i: [78, 27], m32i: [64, 25] },
+  faddp:  { st: [27, 14] },
+  fsub:   { st: [32, 14], m32r: [28, 14], m64r: [32, 14], m16i: [74, 27], m32i: [64, 25] },
+  fsubp:  { st: [30, 14] },
   fmul:   { st: [43, 16], m32r: [31, 11], m64r: [45, 14], m16i: [82, 23], m32i: [72, 22] },
   fmulp:  { st: [43, 16] },
   fdiv:   { st: [88, 73], m32r: [89, 73], m64r: [94, 73], m16i: [137, 85], m32i: [125, 84] },
@@ -106,7 +110,7 @@ const X87 = {
   fldcw:  { m16i: [19, 4] },
   fninit: { st: [33, 17] },
 };
-const X87_SRC = "387 (Intel 387 DX data sheet 240448, range midpoints; i486 PRM)";
+const X87_SRC = "387 (Intel 387 DX data sheet 240448, range midpoints; i486 PRM; as 86Box's x87_timings.c)";
 // Which x87 operation and operand an instruction is, from its bytes (ESC
 // D8..DF and the ModR/M byte: DOSBox's disassembly of them varies), with
 // the memory width; null if not one the table names.  A "p" or "r" variant
