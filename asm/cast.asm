@@ -4,12 +4,17 @@
 ; maps and the View are in DGROUP (DS), the trig tables in FS (AUX).
 ;
 ; Where it differs from the C++ in *how* (never in what):
-;  * the columns are cast in runs of one quadrant (0 < a < 90, 90 < a <
-;    180, ...): a 60-degree view holds at most two runs and one axis angle
-;    between them.  Each quadrant has its own copy of the column code
+;  * the columns are cast in runs of one octant (0 < a < 45, 45 < a <
+;    90, ...), a multiple of 45 degrees alone: a 60-degree view holds at
+;    most three runs.  Each quadrant has its own copy of the column code
 ;    (macro QUAD), so east/west, south/north, the sign of both steps, the
 ;    map step and the texcol reversal are constants, not tests; the axis
 ;    angle (0, 90, 180, 270) casts its one ray with step 0 (AXIS_XZ/YZ).
+;    The steep test csc < sec is the same on a whole open octant (the
+;    tables' 1/|sin| and 1/|cos|, rounded, keep their order there), so
+;    next_run makes it once a run, from the tables at the run's first
+;    angle (45 degrees by its own), into EDI's sign: one register test a
+;    column, not two FS dwords.
 ;  * the second ray, walked only as far as it could still win, wins
 ;    whenever it hits: steep, |dy| <= (lx - 1) / csc gives ly < lx;
 ;    shallow, |dx| <= ly / sec gives lx <= ly (ties to XZ).  So no length
@@ -271,9 +276,8 @@ ENDIF
 ;   al = face    bx = line offset in the walk, then &v->slice[i]    edx:eax = scratch
 %macro QUAD 5
 quad%1_column:
-        mov     eax,[fs:bp+TrigTables.csc_abs] ; if (csc && csc < sec): steep (csc != 0 here)
-        cmp     eax,[fs:bp+TrigTables.sec_abs]
-        jge     quad%1_shallow
+        test    edi,edi                 ; if (!(csc && csc < sec)): shallow (edi's sign:
+        js      quad%1_shallow          ;   next_run tested the run's first angle)
 ; steep: XZ first, then YZ as far as it could still win
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., NO_REACH)
         INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_no_xz
@@ -446,39 +450,51 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         shl     ax,2                    ; bp = t + a * 4: the column's table index
         add     ax,[trig_base]
         mov     bp,ax
-; the runs: the columns up to the next axis angle (or the axis angle alone)
+; the runs: the columns up to the next multiple of 45 degrees (or that
+; angle alone: an axis angle, or 45 degrees into a quadrant)
 next_run:
         mov     cx,[columns_left]       ; all columns cast: done
         jcxz    @@done
         mov     ax,[column_angle]       ; a == ANGLES (after the last quadrant): a = 0
         cmp     ax,ANGLES
-        jne     short @@quadrant
+        jne     short @@octant
         xor     ax,ax
         mov     [column_angle],ax
         mov     bp,[trig_base]          ; bp = t + 0 * 4
-@@quadrant:
-        xor     dx,dx                   ; ax = q = a / 90 degrees, dx = a % 90 degrees
-        mov     bx,ANGLE_90
+@@octant:
+        xor     dx,dx                   ; ax = o = a / 45 degrees, dx = a % 45 degrees
+        mov     bx,ANGLE_90/2
         div     bx
-        mov     bx,ax                   ; bx = q
-        test    dx,dx                   ; a % 90 == 0: the axis angle alone
-        jnz     short @@run
-        mov     [word run_left],1       ; one column
+        neg     dx                      ; n = 45 degrees - a % 45 degrees
+        add     dx,bx
+        cmp     dx,bx                   ; a % 45 degrees != 0: inside octant o
+        jb      short @@open
+        mov     dx,1                    ; on a multiple of 45 degrees: one column
+        shr     ax,1                    ; ax = q = o / 2; o odd: 45 degrees into q
+        jc      short @@run
+        mov     [run_left],dx           ; o even: the axis angle 90q alone
         dec     [word columns_left]
-        cmp     bl,1                    ; jump to q's axis ray
+        xchg    ax,bx                   ; bx = q: jump to q's axis ray
+        cmp     bl,1
         jb      quad0_axis
         je      quad1_axis
         cmp     bl,2
         je      quad2_axis
         jmp     quad3_axis
-@@run:  sub     dx,ANGLE_90             ; n = min(left, 90 degrees - a % 90)
-        neg     dx
-        cmp     dx,cx
-        jbe     short @@n
+@@open: cmp     dx,cx                   ; n = min(left, n)
+        jbe     short @@half
         mov     dx,cx
-@@n:    mov     [run_left],dx           ; run_left = n, columns_left -= n
+@@half: shr     ax,1                    ; ax = q = o / 2
+@@run:  mov     [run_left],dx           ; run_left = n, columns_left -= n
         sub     [columns_left],dx
-        cmp     bl,1                    ; jump to q's column loop
+; csc < sec is the same on the whole open octant (csc and sec are 1/|sin|
+; and 1/|cos| rounded, and |sin| - |cos| keeps its sign there): the run's
+; first angle decides it for all its columns, 45 degrees on its own
+        mov     edi,[fs:bp+TrigTables.csc_abs] ; edi < 0: shallow, !(csc < sec) (csc != 0
+        sub     edi,[fs:bp+TrigTables.sec_abs] ;   off the axes; both below 2^31)
+        not     edi                     ;   (di: the walks' own)
+        xchg    ax,bx                   ; bx = q: jump to q's column loop
+        cmp     bl,1
         jb      quad0_column
         je      quad1_column
         cmp     bl,2
