@@ -32,6 +32,9 @@
 ;  * the walk is 6 instructions a boundary, the step in EDX: it is done before the
 ;    test (the start is biased one step back), SHLD takes the high word,
 ;    OR tests the face and LOOPZ both counts and leaves on a face;
+;  * the first ray's hit waits on the stack (its length and its style and
+;    texcol word, two pushes) while the second ray is walked: the second
+;    wins seldom, and then drops it;
 ;  * the distance is clamped with one unsigned compare of d - MIN_DISTANCE.
 ; No self-modifying code.
         INCLUDE "tasm.inc"
@@ -57,8 +60,6 @@ pov_y16         dd ?                    ; y << 16
 x_origin        dd ?                    ; 64 * w + x: |along - x| = +-(64 * &xwall[k] - x_origin)
 y_origin        dd ?                    ; w->ywall + y: |along - y| = +-(&ywall[k * 64] - y_origin)
 column_angle    dd ?                    ; a, the column's angle (upper half 0: angle, side 0, pad 0)
-first_cross     dd ?                    ; the first ray's cross
-first_length    dd ?                    ; the first ray's length
 ray_east        db RayStart_size dup (?) ; XZ facing east
 ray_west        db RayStart_size dup (?) ; XZ facing west
 ray_south       db RayStart_size dup (?) ; YZ facing south
@@ -69,7 +70,6 @@ view_cos_ptr    dw ?                    ; &t->view_cos[i]
 columns_left    dw ?                    ; columns not yet in a run
 run_left        dw ?                    ; columns left in this run
 farthest        dw ?                    ; farthest so far
-first_face      db ?                    ; the first ray's face
 
         CODESEG
 
@@ -221,11 +221,8 @@ ENDIF
         mov     ecx,edx
 %endmacro
 
-; The column's end: v->slice[i] = {style al, texcol, d, a, side %2, 0} with
-; texcol from esi = cross (%1: reversed), d = corrected_distance(ecx =
-; length, i), then %3 (stores d, farthest, next column).
-%macro EMIT_SLICE 3
-        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
+; dx = the slice's style (al) and texcol, from esi = cross (%1: reversed)
+%macro TEXWORD 1
         mov     edx,esi                 ; dh = (cross >> 16) & 255
         shr     edx,8                   ;   (edx = cross >> 8)
         and     dh,TEX-1                ; col = (cross >> 16) & 63
@@ -233,6 +230,13 @@ IF %1
         xor     dh,TEX-1                ; col = 63 - col
 ENDIF
         mov     dl,al                   ; style, texcol
+%endmacro
+
+; The column's end: v->slice[i] = {style, texcol (dx), d, a, side %2, 0}
+; with d = corrected_distance(ecx = length, i) in dx; %1 = q (its clamp),
+; %3 = 1: then jump to quad%1_store (0: it follows).
+%macro EMIT_SLICE 3
+        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
         mov     [bx+Slice.style],dx     ; v->slice[i].style, .texcol
 IF %2
         mov     edx,10000h              ; angle = a, side = 1 (Y wall), pad = 0
@@ -248,14 +252,11 @@ ENDIF
         add     edx,2000h-MIN_DISTANCE*4000h ; + 2^45 (the low half gets 0), - MIN_DISTANCE * 2^46
         sar     edx,14                  ; edx = d - MIN_DISTANCE = >> 46
         cmp     edx,MAX_DISTANCE-1-MIN_DISTANCE ; d outside MIN_DISTANCE..MAX_DISTANCE-1: clamp
-        ja      short %%clamp
-%%d:    add     dx,MIN_DISTANCE         ; d
-        jmp     %3
-%%clamp:
-        sar     edx,31                  ; d < MIN_DISTANCE: 0 - 1, else 0
-        not     edx                     ; d < MIN_DISTANCE: 0, else -1
-        and     edx,MAX_DISTANCE-1-MIN_DISTANCE ; MIN_DISTANCE or MAX_DISTANCE - 1 (less MIN_DISTANCE)
-        jmp     short %%d
+        ja      quad%1_clamp
+        add     dx,MIN_DISTANCE         ; d
+IF %3
+        jmp     quad%1_store
+ENDIF
 %endmacro
 
 ; One quadrant's columns: %1 = q (a in (90q, 90q + 90)), %2 = east,
@@ -263,17 +264,21 @@ ENDIF
 ; (64 sin/|cos|) has the sign of south, the Y step (64 cos/|sin|) that of
 ; east; both are non-zero here, and so are sec and csc.
 ;   quad%1_column    the next column: steep or shallow
-;   quad%1_xz_wins   the XZ hit (al, esi, ecx) is the slice's
-;   quad%1_yz_wins   the YZ hit is
-;   quad%1_kept_xz   the first ray's XZ hit is: reload it, then xz_wins
+;   quad%1_xz_hit    the XZ hit (al, esi, ecx) is the slice's
+;   quad%1_xz_wins   the same with its style and texcol made (dx, ecx)
+;   quad%1_yz_hit    the YZ hit is;  quad%1_yz_wins: made
+;   quad%1_kept_xz   the first ray's XZ hit is: pop it (dx, ecx), then xz_wins
 ;   quad%1_kept_yz   the first ray's YZ hit is
 ;   quad%1_no_xz     the first ray (XZ) found nothing: YZ alone
 ;   quad%1_no_yz     the first ray (YZ) found nothing: XZ alone
 ;   quad%1_void      nothing at all;  quad%1_store: d, farthest, next column
+;   quad%1_clamp     d outside MIN_DISTANCE..MAX_DISTANCE-1
 ; register map of the column loop:
 ;   fs:bp = t + a * 4 (the column's entry in every table)    esi = cross (16.16)
 ;   ecx = boundaries to walk, then the ray's length    ds:di = &map[...] of the boundary
 ;   al = face    bx = line offset in the walk, then &v->slice[i]    edx:eax = scratch
+;   edi < 0: the run is shallow    [sp] = the first ray's style, texcol (word),
+;   then its length (dword), while the second ray is walked
 %macro QUAD 5
 quad%1_column:
         test    edi,edi                 ; if (!(csc && csc < sec)): shallow (edi's sign:
@@ -283,9 +288,9 @@ quad%1_column:
         INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_no_xz
         WALK_XZ %4,(%2*2-1),quad%1_no_xz,%3
         X_LENGTH %2                     ; ecx = lx
-        mov     [first_face],al         ; keep hx: face, cross, lx
-        mov     [first_cross],esi
-        mov     [first_length],ecx
+        TEXWORD (1-%2)                  ; dx = hx's style, texcol
+        push    ecx                     ; keep hx on the stack: lx, style, texcol
+        push    dx
         mov     eax,ecx                 ; reach = (lx - 1) / csc; lx == 0: hx wins
         sub     eax,1
         jc      quad%1_kept_xz
@@ -299,59 +304,16 @@ quad%1_column:
         INSIDE_COUNT %2,TrigTables.ystep_x,1,quad%1_kept_xz
         WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2
         Y_LENGTH %3                     ; ly < lx: hy wins
+        add     sp,6                    ; drop hx
+quad%1_yz_hit:
+        TEXWORD %3                      ; dx = hy's style, texcol
 quad%1_yz_wins:
-        EMIT_SLICE %3,1,quad%1_store
+        EMIT_SLICE %1,1,1
 quad%1_kept_xz:
-        mov     al,[first_face]         ; hx wins: its face, cross, lx
-        mov     esi,[first_cross]
-        mov     ecx,[first_length]
+        pop     dx                      ; hx wins: its style, texcol, lx
+        pop     ecx
 quad%1_xz_wins:
-        EMIT_SLICE (1-%2),0,quad%1_store
-quad%1_no_xz:                           ; no hx: hy = ray_yz(..., NO_REACH)
-        FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2
-        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_void
-        WALK_YZ %5,(%3*128-64),quad%1_void,%2
-        Y_LENGTH %3                     ; ecx = ly
-        jmp     quad%1_yz_wins
-; shallow: YZ first, then XZ as far as it could still win
-quad%1_shallow:
-        FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., NO_REACH)
-        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_no_yz
-        WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2
-        Y_LENGTH %3                     ; ecx = ly
-        mov     [first_face],al         ; keep hy: face, cross, ly
-        mov     [first_cross],esi
-        mov     [first_length],ecx
-        mov     eax,ecx                 ; reach = ly / sec (sec != 0 here)
-        cdq                             ; edx = 0 (ly < 2^31)
-        div     [dword fs:bp+TrigTables.sec_abs]
-        sub     eax,[%4+RayStart.first] ; reach < first: no boundary, hy wins
-        jl      quad%1_kept_yz
-        shr     eax,6                   ; ecx = (reach - first) / 64 + 1
-        lea     ecx,[eax+1]
-        FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
-        INSIDE_COUNT %3,TrigTables.xstep_y,1,quad%1_kept_yz
-        WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
-        X_LENGTH %2                     ; lx <= ly: hx wins
-        jmp     quad%1_xz_wins
-quad%1_kept_yz:
-        mov     al,[first_face]         ; hy wins: its face, cross, ly
-        mov     esi,[first_cross]
-        mov     ecx,[first_length]
-        jmp     quad%1_yz_wins
-quad%1_no_yz:                           ; no hy: hx = ray_xz(..., NO_REACH)
-        FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3
-        INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_void
-        WALK_XZ %4,(%2*2-1),quad%1_void,%3
-        X_LENGTH %2                     ; ecx = lx
-        jmp     quad%1_xz_wins
-; nothing hit: style 0, texcol 0, d = MAX_DISTANCE - 1, side 0
-quad%1_void:
-        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
-        mov     [word bx+Slice.style],0 ; style 0, texcol 0
-        mov     edx,[column_angle]      ; angle = a, side 0, pad 0
-        mov     [bx+Slice.angle],edx
-        mov     dx,MAX_DISTANCE-1       ; d = MAX_DISTANCE - 1
+        EMIT_SLICE %1,0,0
 ; v->slice[i].distance = d (dx); farthest = max(farthest, d); next column
 quad%1_store:
         mov     [bx+Slice.distance],dx  ; distance
@@ -365,6 +327,60 @@ quad%1_store:
         dec     [word run_left]         ; the run's next column
         jnz     quad%1_column
         jmp     next_run
+quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
+        sar     edx,31                  ; d < MIN_DISTANCE: 0 - 1, else 0
+        not     edx                     ; d < MIN_DISTANCE: 0, else -1
+        and     edx,MAX_DISTANCE-1-MIN_DISTANCE ; MIN_DISTANCE or MAX_DISTANCE - 1 (less MIN_DISTANCE)
+        add     dx,MIN_DISTANCE
+        jmp     quad%1_store
+quad%1_no_xz:                           ; no hx: hy = ray_yz(..., NO_REACH)
+        FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2
+        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_void
+        WALK_YZ %5,(%3*128-64),quad%1_void,%2
+        Y_LENGTH %3                     ; ecx = ly
+        jmp     quad%1_yz_hit
+; shallow: YZ first, then XZ as far as it could still win
+quad%1_shallow:
+        FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., NO_REACH)
+        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_no_yz
+        WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2
+        Y_LENGTH %3                     ; ecx = ly
+        TEXWORD %3                      ; dx = hy's style, texcol
+        push    ecx                     ; keep hy on the stack: ly, style, texcol
+        push    dx
+        mov     eax,ecx                 ; reach = ly / sec (sec != 0 here)
+        cdq                             ; edx = 0 (ly < 2^31)
+        div     [dword fs:bp+TrigTables.sec_abs]
+        sub     eax,[%4+RayStart.first] ; reach < first: no boundary, hy wins
+        jl      quad%1_kept_yz
+        shr     eax,6                   ; ecx = (reach - first) / 64 + 1
+        lea     ecx,[eax+1]
+        FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
+        INSIDE_COUNT %3,TrigTables.xstep_y,1,quad%1_kept_yz
+        WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
+        X_LENGTH %2                     ; lx <= ly: hx wins
+        add     sp,6                    ; drop hy
+quad%1_xz_hit:
+        TEXWORD (1-%2)                  ; dx = hx's style, texcol
+        jmp     quad%1_xz_wins
+quad%1_kept_yz:
+        pop     dx                      ; hy wins: its style, texcol, ly
+        pop     ecx
+        jmp     quad%1_yz_wins
+quad%1_no_yz:                           ; no hy: hx = ray_xz(..., NO_REACH)
+        FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3
+        INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_void
+        WALK_XZ %4,(%2*2-1),quad%1_void,%3
+        X_LENGTH %2                     ; ecx = lx
+        jmp     quad%1_xz_hit
+; nothing hit: style 0, texcol 0, d = MAX_DISTANCE - 1, side 0
+quad%1_void:
+        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
+        mov     [word bx+Slice.style],0 ; style 0, texcol 0
+        mov     edx,[column_angle]      ; angle = a, side 0, pad 0
+        mov     [bx+Slice.angle],edx
+        mov     dx,MAX_DISTANCE-1       ; d = MAX_DISTANCE - 1
+        jmp     quad%1_store
 %endmacro
 
 ; The axis angle 90q: one ray, step 0 (the tables' 0 there), NO_REACH: the
@@ -510,10 +526,10 @@ next_run:
         QUAD    1,0,1,ray_west,ray_south ; west, south
         QUAD    2,0,0,ray_west,ray_north ; west, north
         QUAD    3,1,0,ray_east,ray_north ; east, north
-        AXIS_XZ 0,ray_east,1,quad0_xz_wins ; 0: east
-        AXIS_YZ 1,ray_south,64,quad1_yz_wins ; 90: south
-        AXIS_XZ 2,ray_west,-1,quad2_xz_wins ; 180: west
-        AXIS_YZ 3,ray_north,-64,quad3_yz_wins ; 270: north
+        AXIS_XZ 0,ray_east,1,quad0_xz_hit ; 0: east
+        AXIS_YZ 1,ray_south,64,quad1_yz_hit ; 90: south
+        AXIS_XZ 2,ray_west,-1,quad2_xz_hit ; 180: west
+        AXIS_YZ 3,ray_north,-64,quad3_yz_hit ; 270: north
 ENDP    asm_gen_view
 
         END
