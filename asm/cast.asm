@@ -35,6 +35,9 @@
 ;  * the first ray's hit waits on the stack (its length and its style and
 ;    texcol word, two pushes) while the second ray is walked: the second
 ;    wins seldom, and then drops it;
+;  * the column's counters: the run's count is EBP's upper half (one ADD
+;    steps it and bp), and t->view_cos[i] is read at bp + view_cos_off,
+;    which moves only when a wraps to 0;
 ;  * the distance is clamped with one unsigned compare of d - MIN_DISTANCE.
 ; No self-modifying code.
         INCLUDE "tasm.inc"
@@ -66,9 +69,8 @@ ray_south       db RayStart_size dup (?) ; YZ facing south
 ray_north       db RayStart_size dup (?) ; YZ facing north
 trig_base       dw ?                    ; const TrigTables AUX *t
 slice_ptr       dw ?                    ; &v->slice[i]
-view_cos_ptr    dw ?                    ; &t->view_cos[i]
+view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
-run_left        dw ?                    ; columns left in this run
 farthest        dw ?                    ; farthest so far
 
         CODESEG
@@ -246,8 +248,8 @@ ELSE
 ENDIF
         mov     [bx+Slice.angle],edx    ; .angle, .side, .pad
 ; corrected_distance: d = ((i64)length * view_cos[i] + 2^45) >> 46, clamped
-        mov     si,[view_cos_ptr]       ; edx:eax = t->view_cos[i] * length (the length
-        mov     eax,[fs:si]             ;   the multiplier: below 2^29 inside the map, where
+        mov     si,[view_cos_off]       ; edx:eax = t->view_cos[i] * length (the length
+        mov     eax,[fs:bp+si]          ;   the multiplier: below 2^29 inside the map, where
         imul    ecx                     ;   view_cos is near 2^30: the 386 ends sooner)
         add     edx,2000h-MIN_DISTANCE*4000h ; + 2^45 (the low half gets 0), - MIN_DISTANCE * 2^46
         sar     edx,14                  ; edx = d - MIN_DISTANCE = >> 46
@@ -275,6 +277,7 @@ ENDIF
 ;   quad%1_clamp     d outside MIN_DISTANCE..MAX_DISTANCE-1
 ; register map of the column loop:
 ;   fs:bp = t + a * 4 (the column's entry in every table)    esi = cross (16.16)
+;   ebp's upper half = -(columns left in the run)
 ;   ecx = boundaries to walk, then the ray's length    ds:di = &map[...] of the boundary
 ;   al = face    bx = line offset in the walk, then &v->slice[i]    edx:eax = scratch
 ;   edi < 0: the run is shallow    [sp] = the first ray's style, texcol (word),
@@ -321,11 +324,9 @@ quad%1_store:
         jbe     short %%next
         mov     [farthest],dx
 %%next: add     [word slice_ptr],Slice_size ; ++i
-        add     [word view_cos_ptr],4
-        add     bp,4                    ; ++a (a < ANGLES inside a run)
-        inc     [word column_angle]
-        dec     [word run_left]         ; the run's next column
-        jnz     quad%1_column
+        inc     [word column_angle]     ; ++a
+        add     ebp,10004h              ; bp += 4 (a < ANGLES inside a run), and the
+        jnc     quad%1_column           ;   run's count in the upper half: next column
         jmp     next_run
 quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
         sar     edx,31                  ; d < MIN_DISTANCE: 0 - 1, else 0
@@ -412,8 +413,8 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         USES    ebp, ebx, esi, edi
         mov     ax,[t]                  ; trig_base = t
         mov     [trig_base],ax
-        add     ax,TrigTables.view_cos  ; view_cos_ptr = &t->view_cos[0]
-        mov     [view_cos_ptr],ax
+        add     ax,TrigTables.view_cos  ; view_cos_off = &t->view_cos[0] (less bp, below)
+        mov     [view_cos_off],ax
         mov     eax,[x]                 ; pov_x16 = x << 16
         shl     eax,16
         mov     [pov_x16],eax
@@ -466,17 +467,26 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         shl     ax,2                    ; bp = t + a * 4: the column's table index
         add     ax,[trig_base]
         mov     bp,ax
+        sub     [view_cos_off],bp       ; view_cos_off = &t->view_cos[0] - bp
+        jmp     short next_run
+; all columns cast
+view_done:
+        movzx   edx,[word farthest]     ; v->farthest = farthest
+        mov     bx,[slice_ptr]          ; bx = &v->slice[VIEW_W] = &v->farthest
+        mov     [bx],edx
+        RET
 ; the runs: the columns up to the next multiple of 45 degrees (or that
 ; angle alone: an axis angle, or 45 degrees into a quadrant)
 next_run:
         mov     cx,[columns_left]       ; all columns cast: done
-        jcxz    @@done
+        jcxz    view_done
         mov     ax,[column_angle]       ; a == ANGLES (after the last quadrant): a = 0
         cmp     ax,ANGLES
         jne     short @@octant
         xor     ax,ax
         mov     [column_angle],ax
         mov     bp,[trig_base]          ; bp = t + 0 * 4
+        add     [word view_cos_off],ANGLES*4 ; view_cos_off: bp less by ANGLES * 4
 @@octant:
         xor     dx,dx                   ; ax = o = a / 45 degrees, dx = a % 45 degrees
         mov     bx,ANGLE_90/2
@@ -488,8 +498,10 @@ next_run:
         mov     dx,1                    ; on a multiple of 45 degrees: one column
         shr     ax,1                    ; ax = q = o / 2; o odd: 45 degrees into q
         jc      short @@run
-        mov     [run_left],dx           ; o even: the axis angle 90q alone
-        dec     [word columns_left]
+        dec     [word columns_left]     ; o even: the axis angle 90q alone
+        mov     edx,-10000h             ; ebp's upper half = -1: one column
+        mov     dx,bp
+        mov     ebp,edx
         xchg    ax,bx                   ; bx = q: jump to q's axis ray
         cmp     bl,1
         jb      quad0_axis
@@ -501,8 +513,11 @@ next_run:
         jbe     short @@half
         mov     dx,cx
 @@half: shr     ax,1                    ; ax = q = o / 2
-@@run:  mov     [run_left],dx           ; run_left = n, columns_left -= n
-        sub     [columns_left],dx
+@@run:  sub     [columns_left],dx       ; columns_left -= n
+        neg     dx                      ; ebp's upper half = -n: the run's count (bp
+        shl     edx,16                  ;   is below 65536 - 4 inside the tables: no
+        mov     dx,bp                   ;   carry from the lower half)
+        mov     ebp,edx
 ; csc < sec is the same on the whole open octant (csc and sec are 1/|sin|
 ; and 1/|cos| rounded, and |sin| - |cos| keeps its sign there): the run's
 ; first angle decides it for all its columns, 45 degrees on its own
@@ -516,11 +531,6 @@ next_run:
         cmp     bl,2
         je      quad2_column
         jmp     quad3_column
-
-@@done: movzx   edx,[word farthest]     ; v->farthest = farthest
-        mov     bx,[slice_ptr]          ; bx = &v->slice[VIEW_W] = &v->farthest
-        mov     [bx],edx
-        RET
 
         QUAD    0,1,1,ray_east,ray_south ; east, south
         QUAD    1,0,1,ray_west,ray_south ; west, south
