@@ -29,6 +29,8 @@
 ;    ends both the same way).  The C++'s cap of 65 boundaries is not needed:
 ;    the stepping axis meets EDGE on the map border within 65 boundaries,
 ;    and the count stays below 65536 (|step| >= 18303 off the axes);
+;  * the step is read from the table once a ray (into EBX: the inside
+;    count divides by it, the walk copies it);
 ;  * the walk is 6 instructions a boundary, the step in EDX: it is done before the
 ;    test (the start is biased one step back), SHLD takes the high word,
 ;    OR tests the face and LOOPZ both counts and leaves on a face;
@@ -76,12 +78,14 @@ farthest        dw ?                    ; farthest so far
         CODESEG
 
 ; esi = cross at the ray's first boundary: (pov << 16) + (i32)((i64)first
-; * step >> 6) + bias.  %1 = RayStart, %2 = step table, %3 = pov << 16,
-; %4 = step sign (1: +).  bias = -1 for a negative step: a cross exactly on
-; a line then names the cell the ray enters (cast.cpp); the walk's end
-; gives the unit back (WALK_XZ/WALK_YZ %4).
+; * step >> 6) + bias, and ebx = step (for INSIDE_COUNT and the walk).
+; %1 = RayStart, %2 = step table, %3 = pov << 16, %4 = step sign (1: +).
+; bias = -1 for a negative step: a cross exactly on a line then names the
+; cell the ray enters (cast.cpp); the walk's end gives the unit back
+; (WALK_XZ/WALK_YZ %4).
 %macro FIRST_CROSS 4
-        mov     eax,[fs:bp+%2]          ; edx:eax = step * first (first = |along - pov|
+        mov     ebx,[fs:bp+%2]          ; ebx = step
+        mov     eax,ebx                 ; edx:eax = step * first (first = |along - pov|
         imul    [dword %1+RayStart.first] ;   <= 64: the 386's multiply ends early on it)
         shrd    eax,edx,6               ; eax = (i32)(that >> 6)
         add     eax,[%3]                ; cross = (pov << 16) + eax
@@ -105,32 +109,32 @@ ENDIF
 %endmacro
 
 ; Boundaries with cross inside the map: m = (LIMIT - 1 - cross) / step + 1
-; (step > 0) or cross / -step + 1 (step < 0); none (jump to %4) when the
-; first is outside.  %1 = step sign (1: +), %2 = step table, %3 = 0: ecx =
+; (step > 0) or cross / -step + 1 (step < 0); none (jump to %3) when the
+; first is outside.  %1 = step sign (1: +), ebx = step, %2 = 0: ecx =
 ; m (first ray, reach NO_REACH); 1: ecx = min(ecx, m) (ecx = boundaries
 ; within reach).  Clobbers eax, edx.
-%macro INSIDE_COUNT 4
+%macro INSIDE_COUNT 3
 IF %1
         mov     eax,CROSS_LIMIT-1       ; if ((u32)cross >= LIMIT): none
         sub     eax,esi                 ; eax = LIMIT - 1 - cross
-        jb      %4                      ;   (cross > LIMIT - 1)
-IF %3
+        jb      %3                      ;   (cross > LIMIT - 1)
+IF %2
         SURELY_INSIDE eax,%%keep        ; all n boundaries inside: no division
 ENDIF
         cdq                             ; edx = 0 (eax >= 0)
-        div     [dword fs:bp+%2]        ; eax = m - 1 = (LIMIT - 1 - cross) / step
+        div     ebx                     ; eax = m - 1 = (LIMIT - 1 - cross) / step
 ELSE
         cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): none
-        jae     %4                      ;   (cross >= LIMIT or < 0)
-IF %3
+        jae     %3                      ;   (cross >= LIMIT or < 0)
+IF %2
         SURELY_INSIDE esi,%%keep        ; all n boundaries inside: no division
 ENDIF
         mov     eax,esi                 ; eax = cross (>= 0)
         cdq                             ; edx = 0
-        idiv    [dword fs:bp+%2]        ; eax = -(m - 1) = cross / step (truncated, step < 0)
+        idiv    ebx                     ; eax = -(m - 1) = cross / step (truncated, step < 0)
         neg     eax                     ; eax = m - 1
 ENDIF
-IF %3
+IF %2
         cmp     ecx,eax                 ; n = min(n, m): n <= m - 1 keeps n
         jbe     short %%keep
 ENDIF
@@ -138,12 +142,12 @@ ENDIF
 %%keep:
 %endmacro
 
-; The XZ walk (walk<MAP_CELLS, 1>) over cx boundaries from RayStart %1,
+; The XZ walk (walk<MAP_CELLS, 1>) over cx boundaries from RayStart %1, step ebx,
 ; %2 = dk (the map step, +-1), %3 = where to go on nothing, %4 = the cross
 ; step's sign (1: +; 0: the bias of FIRST_CROSS is taken back on a hit).  Leaves al =
 ; face (1..16), esi = its cross, di = &xwall[...] of its boundary.
 %macro WALK_XZ 4
-        mov     edx,[fs:bp+TrigTables.xstep_y] ; edx = step (in a register: no memory operand in the walk)
+        mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
         mov     di,[%1+RayStart.map]    ; di = &xwall[k] - dk
         xor     al,al                   ; f = 0
@@ -172,7 +176,7 @@ ENDIF
 ; The YZ walk (walk<1, MAP_CELLS>), as WALK_XZ; %2 = dk * 64 (+-64).
 ; Leaves di = &ywall[k * 64] of the face's boundary.
 %macro WALK_YZ 4
-        mov     edx,[fs:bp+TrigTables.ystep_x] ; edx = step (in a register: no memory operand in the walk)
+        mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
         mov     di,[%1+RayStart.map]    ; di = &ywall[k * 64] - dk * 64
         xor     al,al                   ; f = 0
@@ -288,7 +292,7 @@ quad%1_column:
         js      quad%1_shallow          ;   next_run tested the run's first angle)
 ; steep: XZ first, then YZ as far as it could still win
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., NO_REACH)
-        INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_no_xz
+        INSIDE_COUNT %3,0,quad%1_no_xz
         WALK_XZ %4,(%2*2-1),quad%1_no_xz,%3
         X_LENGTH %2                     ; ecx = lx
         TEXWORD (1-%2)                  ; dx = hx's style, texcol
@@ -304,7 +308,7 @@ quad%1_column:
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., reach)
-        INSIDE_COUNT %2,TrigTables.ystep_x,1,quad%1_kept_xz
+        INSIDE_COUNT %2,1,quad%1_kept_xz
         WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2
         Y_LENGTH %3                     ; ly < lx: hy wins
         add     sp,6                    ; drop hx
@@ -336,14 +340,14 @@ quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
         jmp     quad%1_store
 quad%1_no_xz:                           ; no hx: hy = ray_yz(..., NO_REACH)
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2
-        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_void
+        INSIDE_COUNT %2,0,quad%1_void
         WALK_YZ %5,(%3*128-64),quad%1_void,%2
         Y_LENGTH %3                     ; ecx = ly
         jmp     quad%1_yz_hit
 ; shallow: YZ first, then XZ as far as it could still win
 quad%1_shallow:
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., NO_REACH)
-        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_no_yz
+        INSIDE_COUNT %2,0,quad%1_no_yz
         WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2
         Y_LENGTH %3                     ; ecx = ly
         TEXWORD %3                      ; dx = hy's style, texcol
@@ -357,7 +361,7 @@ quad%1_shallow:
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
-        INSIDE_COUNT %3,TrigTables.xstep_y,1,quad%1_kept_yz
+        INSIDE_COUNT %3,1,quad%1_kept_yz
         WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
         X_LENGTH %2                     ; lx <= ly: hx wins
         add     sp,6                    ; drop hy
@@ -370,7 +374,7 @@ quad%1_kept_yz:
         jmp     quad%1_yz_wins
 quad%1_no_yz:                           ; no hy: hx = ray_xz(..., NO_REACH)
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3
-        INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_void
+        INSIDE_COUNT %3,0,quad%1_void
         WALK_XZ %4,(%2*2-1),quad%1_void,%3
         X_LENGTH %2                     ; ecx = lx
         jmp     quad%1_xz_hit
@@ -391,6 +395,7 @@ quad%1_void:
 %macro AXIS_XZ 4
 quad%1_axis:
         mov     esi,[pov_y16]           ; cross = y << 16 (step 0)
+        mov     ebx,[fs:bp+TrigTables.xstep_y] ; ebx = step (0)
         mov     cx,MAX_LINES            ; n = 65
         WALK_XZ %2,%3,quad%1_void,1
         X_LENGTH (1-%1/2)               ; east at 0, west at 180
@@ -399,6 +404,7 @@ quad%1_axis:
 %macro AXIS_YZ 4
 quad%1_axis:
         mov     esi,[pov_x16]           ; cross = x << 16 (step 0)
+        mov     ebx,[fs:bp+TrigTables.ystep_x] ; ebx = step (0)
         mov     cx,MAX_LINES            ; n = 65
         WALK_YZ %2,%3,quad%1_void,1
         Y_LENGTH (1-%1/2)               ; south at 90, north at 270
