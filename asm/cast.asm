@@ -37,9 +37,10 @@
 ;  * the first ray's hit waits on the stack (its length and its style and
 ;    texcol word, two pushes) while the second ray is walked: the second
 ;    wins seldom, and then drops it;
-;  * the column's counters: the run's count is EBP's upper half (one ADD
-;    steps it and bp), and t->view_cos[i] is read at bp + view_cos_off,
-;    which moves only when a wraps to 0;
+;  * no counter in memory a column: the run's count is EBP's upper half
+;    (one ADD steps it and bp); t->view_cos[i] is read at bp +
+;    view_cos_off, &v->slice[i] is 2 * bp + slice_off (both move only
+;    when a wraps to 0), and the slice's angle a is (bp - t) / 4;
 ;  * the distance is clamped with one unsigned compare of d - MIN_DISTANCE.
 ; No self-modifying code.
         INCLUDE "tasm.inc"
@@ -64,13 +65,12 @@ pov_x16         dd ?                    ; x << 16
 pov_y16         dd ?                    ; y << 16
 x_origin        dd ?                    ; 64 * w + x: |along - x| = +-(64 * &xwall[k] - x_origin)
 y_origin        dd ?                    ; w->ywall + y: |along - y| = +-(&ywall[k * 64] - y_origin)
-column_angle    dd ?                    ; a, the column's angle (upper half 0: angle, side 0, pad 0)
 ray_east        db RayStart_size dup (?) ; XZ facing east
 ray_west        db RayStart_size dup (?) ; XZ facing west
 ray_south       db RayStart_size dup (?) ; YZ facing south
 ray_north       db RayStart_size dup (?) ; YZ facing north
 trig_base       dw ?                    ; const TrigTables AUX *t
-slice_ptr       dw ?                    ; &v->slice[i]
+slice_off       dw ?                    ; &v->slice[i] - 2 * bp (the same until a wraps)
 view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
 farthest        dw ?                    ; farthest so far
@@ -227,6 +227,26 @@ ENDIF
         mov     ecx,edx
 %endmacro
 
+; bx = &v->slice[i] (2 * bp + slice_off); its angle = a = (bp - t) / 4,
+; side = %1, pad = 0.  Clobbers eax.
+%macro SLICE_AT 1
+        mov     bx,bp                   ; bx = &v->slice[i]
+        add     bx,bx
+        add     bx,[slice_off]
+IF %1
+        mov     ax,bp                   ; a = (bp - t) / 4
+        sub     ax,[trig_base]
+        shr     ax,2
+        mov     [bx+Slice.angle],ax     ; v->slice[i].angle = a
+        mov     [word bx+Slice.side],1  ; .side = 1 (Y wall), .pad = 0
+ELSE
+        movzx   eax,bp                  ; a = (bp - t) / 4 (upper half 0: side 0, pad 0)
+        sub     ax,[trig_base]
+        shr     ax,2
+        mov     [bx+Slice.angle],eax    ; v->slice[i].angle = a, .side = 0, .pad = 0
+ENDIF
+%endmacro
+
 ; dx = the slice's style (al) and texcol, from esi = cross (%1: reversed)
 %macro TEXWORD 1
         mov     edx,esi                 ; dh = (cross >> 16) & 255
@@ -242,15 +262,8 @@ ENDIF
 ; with d = corrected_distance(ecx = length, i) in dx; %1 = q (its clamp),
 ; %3 = 1: then jump to quad%1_store (0: it follows).
 %macro EMIT_SLICE 3
-        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
+        SLICE_AT %2
         mov     [bx+Slice.style],dx     ; v->slice[i].style, .texcol
-IF %2
-        mov     edx,10000h              ; angle = a, side = 1 (Y wall), pad = 0
-        add     edx,[column_angle]
-ELSE
-        mov     edx,[column_angle]      ; angle = a, side = 0 (X wall), pad = 0
-ENDIF
-        mov     [bx+Slice.angle],edx    ; .angle, .side, .pad
 ; corrected_distance: d = ((i64)length * view_cos[i] + 2^45) >> 46, clamped
         mov     si,[view_cos_off]       ; edx:eax = t->view_cos[i] * length (the length
         mov     eax,[fs:bp+si]          ;   the multiplier: below 2^29 inside the map, where
@@ -327,9 +340,7 @@ quad%1_store:
         cmp     dx,[farthest]           ; if (d > farthest) farthest = d
         jbe     short %%next
         mov     [farthest],dx
-%%next: add     [word slice_ptr],Slice_size ; ++i
-        inc     [word column_angle]     ; ++a
-        add     ebp,10004h              ; bp += 4 (a < ANGLES inside a run), and the
+%%next: add     ebp,10004h              ; ++i, ++a: bp += 4 (a < ANGLES inside a run), and the
         jnc     quad%1_column           ;   run's count in the upper half: next column
         jmp     next_run
 quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
@@ -380,10 +391,8 @@ quad%1_no_yz:                           ; no hy: hx = ray_xz(..., NO_REACH)
         jmp     quad%1_xz_hit
 ; nothing hit: style 0, texcol 0, d = MAX_DISTANCE - 1, side 0
 quad%1_void:
-        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
+        SLICE_AT 0                      ; angle = a, side 0, pad 0
         mov     [word bx+Slice.style],0 ; style 0, texcol 0
-        mov     edx,[column_angle]      ; angle = a, side 0, pad 0
-        mov     [bx+Slice.angle],edx
         mov     dx,MAX_DISTANCE-1       ; d = MAX_DISTANCE - 1
         jmp     quad%1_store
 %endmacro
@@ -461,38 +470,41 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         mov     [ray_south+RayStart.first],eax
         sub     cx,MAP_CELLS            ;   di = &ywall[along + 64] - 64
         mov     [ray_south+RayStart.map],cx
-        mov     ax,[v]                  ; slice_ptr = &v->slice[0]
-        mov     [slice_ptr],ax
         mov     [word farthest],0       ; farthest = 0
         mov     [word columns_left],VIEW_W ; all columns to cast
         movzx   eax,[word angle]        ; a = angle - HALF_FOV
         sub     ax,HALF_FOV
         jns     short @@a0              ; if (a < 0) a += ANGLES
         add     ax,ANGLES
-@@a0:   mov     [column_angle],eax
-        shl     ax,2                    ; bp = t + a * 4: the column's table index
+@@a0:   shl     ax,2                    ; bp = t + a * 4: the column's table index
         add     ax,[trig_base]
         mov     bp,ax
         sub     [view_cos_off],bp       ; view_cos_off = &t->view_cos[0] - bp
+        add     ax,ax                   ; slice_off = &v->slice[0] - 2 * bp
+        neg     ax
+        add     ax,[v]
+        mov     [slice_off],ax
         jmp     short next_run
 ; all columns cast
 view_done:
         movzx   edx,[word farthest]     ; v->farthest = farthest
-        mov     bx,[slice_ptr]          ; bx = &v->slice[VIEW_W] = &v->farthest
-        mov     [bx],edx
+        mov     bx,[v]
+        mov     [bx+View.farthest],edx
         RET
 ; the runs: the columns up to the next multiple of 45 degrees (or that
 ; angle alone: an axis angle, or 45 degrees into a quadrant)
 next_run:
         mov     cx,[columns_left]       ; all columns cast: done
         jcxz    view_done
-        mov     ax,[column_angle]       ; a == ANGLES (after the last quadrant): a = 0
-        cmp     ax,ANGLES
+        mov     ax,bp                   ; a = (bp - t) / 4
+        sub     ax,[trig_base]
+        shr     ax,2
+        cmp     ax,ANGLES               ; a == ANGLES (after the last quadrant): a = 0
         jne     short @@octant
         xor     ax,ax
-        mov     [column_angle],ax
-        mov     bp,[trig_base]          ; bp = t + 0 * 4
-        add     [word view_cos_off],ANGLES*4 ; view_cos_off: bp less by ANGLES * 4
+        mov     bp,[trig_base]          ; bp = t + 0 * 4: less by ANGLES * 4, so
+        add     [word view_cos_off],ANGLES*4 ;   view_cos_off gains that
+        add     [word slice_off],ANGLES*8 ;   and slice_off twice that
 @@octant:
         xor     dx,dx                   ; ax = o = a / 45 degrees, dx = a % 45 degrees
         mov     bx,ANGLE_90/2
