@@ -253,8 +253,7 @@ ENDIF
 
 ; dx = the slice's style (al) and texcol, from esi = cross (%1: reversed)
 %macro TEXWORD 1
-        mov     edx,esi                 ; dh = (cross >> 16) & 255
-        shr     edx,8                   ;   (edx = cross >> 8)
+        shld    edx,esi,24              ; dh = (cross >> 16) & 255 (dx = cross >> 8)
         and     dh,TEX-1                ; col = (cross >> 16) & 63
 IF %1
         xor     dh,TEX-1                ; col = 63 - col
