@@ -158,12 +158,13 @@ ENDIF
 ; register map of the walk:
 ;   esi = cross (16.16 y)    edx = step (TrigTables.xstep_y)    ds:di = &xwall[k]
 ;   dk = %2 (immediate)    cx = boundaries left    bx = line offset (cross >> 22) * 64    al = face
-%%walk: add     esi,edx                 ; cross += step
+%%walk:
 IF %2 = 1
-        inc     di                      ; k += dk (+1; one byte: on the SX every byte is bus time)
-ELSE
+        inc     di                      ; k += dk (+1; one byte: on the SX every byte is bus time,
+ELSE                                    ;   and LOOPZ's 11+m counts its one component)
         dec     di                      ; k += dk (-1)
 ENDIF
+        add     esi,edx                 ; cross += step
         shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
         and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
         or      al,[bx+di]              ; f = xwall[line + k]
