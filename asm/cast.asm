@@ -15,15 +15,11 @@
 ;    next_run makes it once a run, from the tables at the run's first
 ;    angle (45 degrees by its own), into EDI's sign: one register test a
 ;    column, not two FS dwords.
-;  * the second ray is walked as far as it could still win, with the
-;    reach over-estimated by a shift, not divided: steep, (lx - 1) / csc
-;    <= (lx - 1) >> 16, shallow, ly / sec <= ly >> 16 (csc, sec >= 1.0;
-;    at most 1.42 times the reach, 1.12 on average over an octant).  A
-;    hit within the exact reach wins (steep, |dy| <= (lx - 1) / csc gives
-;    ly < lx; shallow, |dx| <= ly / sec gives lx <= ly, ties to XZ) and one
-;    beyond it loses, so one compare of the lengths decides as the C++'s
-;    reach does; lx == 0 (steep) skips the second ray (it could only tie,
-;    and ties go to XZ).
+;  * the second ray, walked only as far as it could still win, wins
+;    whenever it hits: steep, |dy| <= (lx - 1) / csc gives ly < lx;
+;    shallow, |dx| <= ly / sec gives lx <= ly (ties to XZ).  So no length
+;    compare; lx == 0 (steep) skips the second ray (it could only tie, and
+;    ties go to XZ).
 ;  * the walk's cross-axis bounds test is hoisted out of the loop: before
 ;    walking, the number of boundaries whose cross coordinate is still
 ;    inside the map is computed with one DIV (IDIV for a negative step;
@@ -315,10 +311,11 @@ quad%1_column:
         TEXWORD (1-%2)                  ; dx = hx's style, texcol
         push    ecx                     ; keep hx on the stack: lx, style, texcol
         push    dx
-        mov     eax,ecx                 ; reach = (lx - 1) / csc <= (lx - 1) >> 16 (csc >= 1.0:
-        sub     eax,1                   ;   no division); lx == 0: hx wins
+        mov     eax,ecx                 ; reach = (lx - 1) / csc; lx == 0: hx wins
+        sub     eax,1
         jc      quad%1_kept_xz
-        shr     eax,16
+        cdq                             ; edx = 0 (lx < 2^31)
+        div     [dword fs:bp+TrigTables.csc_abs]
         sub     eax,[%5+RayStart.first] ; reach < first: no boundary, hx wins
         jl      quad%1_kept_xz
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
@@ -326,10 +323,8 @@ quad%1_column:
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., reach)
         INSIDE_COUNT %2,1,quad%1_kept_xz
         WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2
-        Y_LENGTH %3                     ; ecx = ly
-        cmp     ecx,[esp+2]             ; ly >= lx (beyond the exact reach): hx wins
-        jae     quad%1_kept_xz
-        add     sp,6                    ; ly < lx: hy wins, drop hx
+        Y_LENGTH %3                     ; ly < lx: hy wins
+        add     sp,6                    ; drop hx
 quad%1_yz_hit:
         TEXWORD %3                      ; dx = hy's style, texcol
 quad%1_yz_wins:
@@ -369,8 +364,9 @@ quad%1_shallow:
         TEXWORD %3                      ; dx = hy's style, texcol
         push    ecx                     ; keep hy on the stack: ly, style, texcol
         push    dx
-        mov     eax,ecx                 ; reach = ly / sec <= ly >> 16 (sec >= 1.0: no
-        shr     eax,16                  ;   division)
+        mov     eax,ecx                 ; reach = ly / sec (sec != 0 here)
+        cdq                             ; edx = 0 (ly < 2^31)
+        div     [dword fs:bp+TrigTables.sec_abs]
         sub     eax,[%4+RayStart.first] ; reach < first: no boundary, hy wins
         jl      quad%1_kept_yz
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
@@ -378,10 +374,8 @@ quad%1_shallow:
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
         INSIDE_COUNT %3,1,quad%1_kept_yz
         WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
-        X_LENGTH %2                     ; ecx = lx
-        cmp     ecx,[esp+2]             ; lx > ly (beyond the exact reach): hy wins
-        ja      quad%1_kept_yz
-        add     sp,6                    ; lx <= ly: hx wins, drop hy
+        X_LENGTH %2                     ; lx <= ly: hx wins
+        add     sp,6                    ; drop hy
 quad%1_xz_hit:
         TEXWORD (1-%2)                  ; dx = hx's style, texcol
         jmp     quad%1_xz_wins
