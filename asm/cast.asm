@@ -6,14 +6,14 @@
 ; Where it differs from the C++ in *how* (never in what):
 ;  * the columns are cast in runs of one octant (0 < a < 45, 45 < a <
 ;    90, ...), a multiple of 45 degrees alone: a 60-degree view holds at
-;    most three runs.  Each quadrant has its own copy of the column code
+;    most three runs and two such angles.  Each quadrant has its own copy of the column code
 ;    (macro QUAD), so east/west, south/north, the sign of both steps, the
 ;    map step and the texcol reversal are constants, not tests; the axis
 ;    angle (0, 90, 180, 270) casts its one ray with step 0 (AXIS_XZ/YZ).
 ;    The steep test csc < sec is the same on a whole open octant (the
 ;    tables' 1/|sin| and 1/|cos|, rounded, keep their order there), so
 ;    next_run makes it once a run, from the tables at the run's first
-;    angle (45 degrees by its own), into EDI's sign: one register test a
+;    angle (45 degrees on its own), into EDI's sign: one register test a
 ;    column, not two FS dwords.
 ;  * the second ray, walked only as far as it could still win, wins
 ;    whenever it hits: steep, |dy| <= (lx - 1) / csc gives ly < lx;
@@ -33,10 +33,11 @@
 ;    count divides by it, the walk copies it);
 ;  * the walk is 6 instructions a boundary, the step in EDX: it is done before the
 ;    test (the start is biased one step back), SHLD takes the high word,
-;    OR tests the face and LOOPZ both counts and leaves on a face;
+;    OR tests the face and LOOPZ both counts and leaves on a face; the XZ
+;    walk starts with the one-byte INC/DEC DI (LOOPZ's 11+m: one component);
 ;  * the first ray's hit waits on the stack (its length and its style and
-;    texcol word, two pushes) while the second ray is walked: the second
-;    wins seldom, and then drops it;
+;    texcol word, two pushes) while the second ray is walked, instead of
+;    face, cross and length in DGROUP; a second ray that wins drops it;
 ;  * no counter in memory a column: the run's count is EBP's upper half
 ;    (one ADD steps it and bp); t->view_cos[i] is read at bp +
 ;    view_cos_off, &v->slice[i] is 2 * bp + slice_off (both move only
