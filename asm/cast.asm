@@ -4,12 +4,17 @@
 ; maps and the View are in DGROUP (DS), the trig tables in FS (AUX).
 ;
 ; Where it differs from the C++ in *how* (never in what):
-;  * the columns are cast in runs of one quadrant (0 < a < 90, 90 < a <
-;    180, ...): a 60-degree view holds at most two runs and one axis angle
-;    between them.  Each quadrant has its own copy of the column code
+;  * the columns are cast in runs of one octant (0 < a < 45, 45 < a <
+;    90, ...), a multiple of 45 degrees alone: a 60-degree view holds at
+;    most three runs and two such angles.  Each quadrant has its own copy of the column code
 ;    (macro QUAD), so east/west, south/north, the sign of both steps, the
 ;    map step and the texcol reversal are constants, not tests; the axis
 ;    angle (0, 90, 180, 270) casts its one ray with step 0 (AXIS_XZ/YZ).
+;    The steep test csc < sec is the same on a whole open octant (the
+;    tables' 1/|sin| and 1/|cos|, rounded, keep their order there), so
+;    next_run makes it once a run, from the tables at the run's first
+;    angle (45 degrees on its own), into EDI's sign: one register test a
+;    column, not two FS dwords.
 ;  * the second ray, walked only as far as it could still win, wins
 ;    whenever it hits: steep, |dy| <= (lx - 1) / csc gives ly < lx;
 ;    shallow, |dx| <= ly / sec gives lx <= ly (ties to XZ).  So no length
@@ -24,9 +29,19 @@
 ;    ends both the same way).  The C++'s cap of 65 boundaries is not needed:
 ;    the stepping axis meets EDGE on the map border within 65 boundaries,
 ;    and the count stays below 65536 (|step| >= 18303 off the axes);
+;  * the step is read from the table once a ray (into EBX: the inside
+;    count divides by it, the walk copies it);
 ;  * the walk is 6 instructions a boundary, the step in EDX: it is done before the
 ;    test (the start is biased one step back), SHLD takes the high word,
-;    OR tests the face and LOOPZ both counts and leaves on a face;
+;    OR tests the face and LOOPZ both counts and leaves on a face; the XZ
+;    walk starts with the one-byte INC/DEC DI (LOOPZ's 11+m: one component);
+;  * the first ray's hit waits on the stack (its length and its style and
+;    texcol word, two pushes) while the second ray is walked, instead of
+;    face, cross and length in DGROUP; a second ray that wins drops it;
+;  * no counter in memory a column: the run's count is EBP's upper half
+;    (one ADD steps it and bp); t->view_cos[i] is read at bp +
+;    view_cos_off, &v->slice[i] is 2 * bp + slice_off (both move only
+;    when a wraps to 0), and the slice's angle a is (bp - t) / 4;
 ;  * the distance is clamped with one unsigned compare of d - MIN_DISTANCE.
 ; No self-modifying code.
         INCLUDE "tasm.inc"
@@ -51,30 +66,27 @@ pov_x16         dd ?                    ; x << 16
 pov_y16         dd ?                    ; y << 16
 x_origin        dd ?                    ; 64 * w + x: |along - x| = +-(64 * &xwall[k] - x_origin)
 y_origin        dd ?                    ; w->ywall + y: |along - y| = +-(&ywall[k * 64] - y_origin)
-column_angle    dd ?                    ; a, the column's angle (upper half 0: angle, side 0, pad 0)
-first_cross     dd ?                    ; the first ray's cross
-first_length    dd ?                    ; the first ray's length
 ray_east        db RayStart_size dup (?) ; XZ facing east
 ray_west        db RayStart_size dup (?) ; XZ facing west
 ray_south       db RayStart_size dup (?) ; YZ facing south
 ray_north       db RayStart_size dup (?) ; YZ facing north
 trig_base       dw ?                    ; const TrigTables AUX *t
-slice_ptr       dw ?                    ; &v->slice[i]
-view_cos_ptr    dw ?                    ; &t->view_cos[i]
+slice_off       dw ?                    ; &v->slice[i] - 2 * bp (the same until a wraps)
+view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
-run_left        dw ?                    ; columns left in this run
 farthest        dw ?                    ; farthest so far
-first_face      db ?                    ; the first ray's face
 
         CODESEG
 
 ; esi = cross at the ray's first boundary: (pov << 16) + (i32)((i64)first
-; * step >> 6) + bias.  %1 = RayStart, %2 = step table, %3 = pov << 16,
-; %4 = step sign (1: +).  bias = -1 for a negative step: a cross exactly on
-; a line then names the cell the ray enters (cast.cpp); the walk's end
-; gives the unit back (WALK_XZ/WALK_YZ %4).
+; * step >> 6) + bias, and ebx = step (for INSIDE_COUNT and the walk).
+; %1 = RayStart, %2 = step table, %3 = pov << 16, %4 = step sign (1: +).
+; bias = -1 for a negative step: a cross exactly on a line then names the
+; cell the ray enters (cast.cpp); the walk's end gives the unit back
+; (WALK_XZ/WALK_YZ %4).
 %macro FIRST_CROSS 4
-        mov     eax,[fs:bp+%2]          ; edx:eax = step * first (first = |along - pov|
+        mov     ebx,[fs:bp+%2]          ; ebx = step
+        mov     eax,ebx                 ; edx:eax = step * first (first = |along - pov|
         imul    [dword %1+RayStart.first] ;   <= 64: the 386's multiply ends early on it)
         shrd    eax,edx,6               ; eax = (i32)(that >> 6)
         add     eax,[%3]                ; cross = (pov << 16) + eax
@@ -98,32 +110,32 @@ ENDIF
 %endmacro
 
 ; Boundaries with cross inside the map: m = (LIMIT - 1 - cross) / step + 1
-; (step > 0) or cross / -step + 1 (step < 0); none (jump to %4) when the
-; first is outside.  %1 = step sign (1: +), %2 = step table, %3 = 0: ecx =
+; (step > 0) or cross / -step + 1 (step < 0); none (jump to %3) when the
+; first is outside.  %1 = step sign (1: +), ebx = step, %2 = 0: ecx =
 ; m (first ray, reach NO_REACH); 1: ecx = min(ecx, m) (ecx = boundaries
 ; within reach).  Clobbers eax, edx.
-%macro INSIDE_COUNT 4
+%macro INSIDE_COUNT 3
 IF %1
         mov     eax,CROSS_LIMIT-1       ; if ((u32)cross >= LIMIT): none
         sub     eax,esi                 ; eax = LIMIT - 1 - cross
-        jb      %4                      ;   (cross > LIMIT - 1)
-IF %3
+        jb      %3                      ;   (cross > LIMIT - 1)
+IF %2
         SURELY_INSIDE eax,%%keep        ; all n boundaries inside: no division
 ENDIF
         cdq                             ; edx = 0 (eax >= 0)
-        div     [dword fs:bp+%2]        ; eax = m - 1 = (LIMIT - 1 - cross) / step
+        div     ebx                     ; eax = m - 1 = (LIMIT - 1 - cross) / step
 ELSE
         cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): none
-        jae     %4                      ;   (cross >= LIMIT or < 0)
-IF %3
+        jae     %3                      ;   (cross >= LIMIT or < 0)
+IF %2
         SURELY_INSIDE esi,%%keep        ; all n boundaries inside: no division
 ENDIF
         mov     eax,esi                 ; eax = cross (>= 0)
         cdq                             ; edx = 0
-        idiv    [dword fs:bp+%2]        ; eax = -(m - 1) = cross / step (truncated, step < 0)
+        idiv    ebx                     ; eax = -(m - 1) = cross / step (truncated, step < 0)
         neg     eax                     ; eax = m - 1
 ENDIF
-IF %3
+IF %2
         cmp     ecx,eax                 ; n = min(n, m): n <= m - 1 keeps n
         jbe     short %%keep
 ENDIF
@@ -131,24 +143,25 @@ ENDIF
 %%keep:
 %endmacro
 
-; The XZ walk (walk<MAP_CELLS, 1>) over cx boundaries from RayStart %1,
+; The XZ walk (walk<MAP_CELLS, 1>) over cx boundaries from RayStart %1, step ebx,
 ; %2 = dk (the map step, +-1), %3 = where to go on nothing, %4 = the cross
 ; step's sign (1: +; 0: the bias of FIRST_CROSS is taken back on a hit).  Leaves al =
 ; face (1..16), esi = its cross, di = &xwall[...] of its boundary.
 %macro WALK_XZ 4
-        mov     edx,[fs:bp+TrigTables.xstep_y] ; edx = step (in a register: no memory operand in the walk)
+        mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
         mov     di,[%1+RayStart.map]    ; di = &xwall[k] - dk
         xor     al,al                   ; f = 0
 ; register map of the walk:
 ;   esi = cross (16.16 y)    edx = step (TrigTables.xstep_y)    ds:di = &xwall[k]
 ;   dk = %2 (immediate)    cx = boundaries left    bx = line offset (cross >> 22) * 64    al = face
-%%walk: add     esi,edx                 ; cross += step
+%%walk:
 IF %2 = 1
-        inc     di                      ; k += dk (+1; one byte: on the SX every byte is bus time)
-ELSE
+        inc     di                      ; k += dk (+1; one byte: on the SX every byte is bus time,
+ELSE                                    ;   and LOOPZ's 11+m counts its one component)
         dec     di                      ; k += dk (-1)
 ENDIF
+        add     esi,edx                 ; cross += step
         shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
         and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
         or      al,[bx+di]              ; f = xwall[line + k]
@@ -165,7 +178,7 @@ ENDIF
 ; The YZ walk (walk<1, MAP_CELLS>), as WALK_XZ; %2 = dk * 64 (+-64).
 ; Leaves di = &ywall[k * 64] of the face's boundary.
 %macro WALK_YZ 4
-        mov     edx,[fs:bp+TrigTables.ystep_x] ; edx = step (in a register: no memory operand in the walk)
+        mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
         mov     di,[%1+RayStart.map]    ; di = &ywall[k * 64] - dk * 64
         xor     al,al                   ; f = 0
@@ -216,41 +229,54 @@ ENDIF
         mov     ecx,edx
 %endmacro
 
-; The column's end: v->slice[i] = {style al, texcol, d, a, side %2, 0} with
-; texcol from esi = cross (%1: reversed), d = corrected_distance(ecx =
-; length, i), then %3 (stores d, farthest, next column).
-%macro EMIT_SLICE 3
-        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
-        mov     edx,esi                 ; dh = (cross >> 16) & 255
-        shr     edx,8                   ;   (edx = cross >> 8)
+; bx = &v->slice[i] (2 * bp + slice_off); its angle = a = (bp - t) / 4,
+; side = %1, pad = 0.  Clobbers eax.
+%macro SLICE_AT 1
+        mov     bx,bp                   ; bx = &v->slice[i]
+        add     bx,bx
+        add     bx,[slice_off]
+IF %1
+        mov     ax,bp                   ; a = (bp - t) / 4
+        sub     ax,[trig_base]
+        shr     ax,2
+        mov     [bx+Slice.angle],ax     ; v->slice[i].angle = a
+        mov     [word bx+Slice.side],1  ; .side = 1 (Y wall), .pad = 0
+ELSE
+        movzx   eax,bp                  ; a = (bp - t) / 4 (upper half 0: side 0, pad 0)
+        sub     ax,[trig_base]
+        shr     ax,2
+        mov     [bx+Slice.angle],eax    ; v->slice[i].angle = a, .side = 0, .pad = 0
+ENDIF
+%endmacro
+
+; dx = the slice's style (al) and texcol, from esi = cross (%1: reversed)
+%macro TEXWORD 1
+        shld    edx,esi,24              ; dh = (cross >> 16) & 255 (dx = cross >> 8)
         and     dh,TEX-1                ; col = (cross >> 16) & 63
 IF %1
         xor     dh,TEX-1                ; col = 63 - col
 ENDIF
         mov     dl,al                   ; style, texcol
+%endmacro
+
+; The column's end: v->slice[i] = {style, texcol (dx), d, a, side %2, 0}
+; with d = corrected_distance(ecx = length, i) in dx; %1 = q (its clamp),
+; %3 = 1: then jump to quad%1_store (0: it follows).
+%macro EMIT_SLICE 3
+        SLICE_AT %2
         mov     [bx+Slice.style],dx     ; v->slice[i].style, .texcol
-IF %2
-        mov     edx,10000h              ; angle = a, side = 1 (Y wall), pad = 0
-        add     edx,[column_angle]
-ELSE
-        mov     edx,[column_angle]      ; angle = a, side = 0 (X wall), pad = 0
-ENDIF
-        mov     [bx+Slice.angle],edx    ; .angle, .side, .pad
 ; corrected_distance: d = ((i64)length * view_cos[i] + 2^45) >> 46, clamped
-        mov     si,[view_cos_ptr]       ; edx:eax = t->view_cos[i] * length (the length
-        mov     eax,[fs:si]             ;   the multiplier: below 2^29 inside the map, where
+        mov     si,[view_cos_off]       ; edx:eax = t->view_cos[i] * length (the length
+        mov     eax,[fs:bp+si]          ;   the multiplier: below 2^29 inside the map, where
         imul    ecx                     ;   view_cos is near 2^30: the 386 ends sooner)
         add     edx,2000h-MIN_DISTANCE*4000h ; + 2^45 (the low half gets 0), - MIN_DISTANCE * 2^46
         sar     edx,14                  ; edx = d - MIN_DISTANCE = >> 46
         cmp     edx,MAX_DISTANCE-1-MIN_DISTANCE ; d outside MIN_DISTANCE..MAX_DISTANCE-1: clamp
-        ja      short %%clamp
-%%d:    add     dx,MIN_DISTANCE         ; d
-        jmp     %3
-%%clamp:
-        sar     edx,31                  ; d < MIN_DISTANCE: 0 - 1, else 0
-        not     edx                     ; d < MIN_DISTANCE: 0, else -1
-        and     edx,MAX_DISTANCE-1-MIN_DISTANCE ; MIN_DISTANCE or MAX_DISTANCE - 1 (less MIN_DISTANCE)
-        jmp     short %%d
+        ja      quad%1_clamp
+        add     dx,MIN_DISTANCE         ; d
+IF %3
+        jmp     quad%1_store
+ENDIF
 %endmacro
 
 ; One quadrant's columns: %1 = q (a in (90q, 90q + 90)), %2 = east,
@@ -258,30 +284,34 @@ ENDIF
 ; (64 sin/|cos|) has the sign of south, the Y step (64 cos/|sin|) that of
 ; east; both are non-zero here, and so are sec and csc.
 ;   quad%1_column    the next column: steep or shallow
-;   quad%1_xz_wins   the XZ hit (al, esi, ecx) is the slice's
-;   quad%1_yz_wins   the YZ hit is
-;   quad%1_kept_xz   the first ray's XZ hit is: reload it, then xz_wins
+;   quad%1_xz_hit    the XZ hit (al, esi, ecx) is the slice's
+;   quad%1_xz_wins   the same with its style and texcol made (dx, ecx)
+;   quad%1_yz_hit    the YZ hit is;  quad%1_yz_wins: made
+;   quad%1_kept_xz   the first ray's XZ hit is: pop it (dx, ecx), then xz_wins
 ;   quad%1_kept_yz   the first ray's YZ hit is
 ;   quad%1_no_xz     the first ray (XZ) found nothing: YZ alone
 ;   quad%1_no_yz     the first ray (YZ) found nothing: XZ alone
 ;   quad%1_void      nothing at all;  quad%1_store: d, farthest, next column
+;   quad%1_clamp     d outside MIN_DISTANCE..MAX_DISTANCE-1
 ; register map of the column loop:
 ;   fs:bp = t + a * 4 (the column's entry in every table)    esi = cross (16.16)
+;   ebp's upper half = -(columns left in the run)
 ;   ecx = boundaries to walk, then the ray's length    ds:di = &map[...] of the boundary
 ;   al = face    bx = line offset in the walk, then &v->slice[i]    edx:eax = scratch
+;   edi < 0: the run is shallow    [sp] = the first ray's style, texcol (word),
+;   then its length (dword), while the second ray is walked
 %macro QUAD 5
 quad%1_column:
-        mov     eax,[fs:bp+TrigTables.csc_abs] ; if (csc && csc < sec): steep (csc != 0 here)
-        cmp     eax,[fs:bp+TrigTables.sec_abs]
-        jge     quad%1_shallow
+        test    edi,edi                 ; if (!(csc && csc < sec)): shallow (edi's sign:
+        js      quad%1_shallow          ;   next_run tested the run's first angle)
 ; steep: XZ first, then YZ as far as it could still win
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., NO_REACH)
-        INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_no_xz
+        INSIDE_COUNT %3,0,quad%1_no_xz
         WALK_XZ %4,(%2*2-1),quad%1_no_xz,%3
         X_LENGTH %2                     ; ecx = lx
-        mov     [first_face],al         ; keep hx: face, cross, lx
-        mov     [first_cross],esi
-        mov     [first_length],ecx
+        TEXWORD (1-%2)                  ; dx = hx's style, texcol
+        push    ecx                     ; keep hx on the stack: lx, style, texcol
+        push    dx
         mov     eax,ecx                 ; reach = (lx - 1) / csc; lx == 0: hx wins
         sub     eax,1
         jc      quad%1_kept_xz
@@ -292,32 +322,49 @@ quad%1_column:
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., reach)
-        INSIDE_COUNT %2,TrigTables.ystep_x,1,quad%1_kept_xz
+        INSIDE_COUNT %2,1,quad%1_kept_xz
         WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2
         Y_LENGTH %3                     ; ly < lx: hy wins
+        add     sp,6                    ; drop hx
+quad%1_yz_hit:
+        TEXWORD %3                      ; dx = hy's style, texcol
 quad%1_yz_wins:
-        EMIT_SLICE %3,1,quad%1_store
+        EMIT_SLICE %1,1,1
 quad%1_kept_xz:
-        mov     al,[first_face]         ; hx wins: its face, cross, lx
-        mov     esi,[first_cross]
-        mov     ecx,[first_length]
+        pop     dx                      ; hx wins: its style, texcol, lx
+        pop     ecx
 quad%1_xz_wins:
-        EMIT_SLICE (1-%2),0,quad%1_store
+        EMIT_SLICE %1,0,0
+; v->slice[i].distance = d (dx); farthest = max(farthest, d); next column
+quad%1_store:
+        mov     [bx+Slice.distance],dx  ; distance
+        cmp     dx,[farthest]           ; if (d > farthest) farthest = d
+        jbe     short %%next
+        mov     [farthest],dx
+%%next: add     ebp,10004h              ; ++i, ++a: bp += 4 (a < ANGLES inside a run), and the
+        jnc     quad%1_column           ;   run's count in the upper half: next column
+        jmp     next_run
+quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
+        sar     edx,31                  ; d < MIN_DISTANCE: 0 - 1, else 0
+        not     edx                     ; d < MIN_DISTANCE: 0, else -1
+        and     edx,MAX_DISTANCE-1-MIN_DISTANCE ; MIN_DISTANCE or MAX_DISTANCE - 1 (less MIN_DISTANCE)
+        add     dx,MIN_DISTANCE
+        jmp     quad%1_store
 quad%1_no_xz:                           ; no hx: hy = ray_yz(..., NO_REACH)
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2
-        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_void
+        INSIDE_COUNT %2,0,quad%1_void
         WALK_YZ %5,(%3*128-64),quad%1_void,%2
         Y_LENGTH %3                     ; ecx = ly
-        jmp     quad%1_yz_wins
+        jmp     quad%1_yz_hit
 ; shallow: YZ first, then XZ as far as it could still win
 quad%1_shallow:
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., NO_REACH)
-        INSIDE_COUNT %2,TrigTables.ystep_x,0,quad%1_no_yz
+        INSIDE_COUNT %2,0,quad%1_no_yz
         WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2
         Y_LENGTH %3                     ; ecx = ly
-        mov     [first_face],al         ; keep hy: face, cross, ly
-        mov     [first_cross],esi
-        mov     [first_length],ecx
+        TEXWORD %3                      ; dx = hy's style, texcol
+        push    ecx                     ; keep hy on the stack: ly, style, texcol
+        push    dx
         mov     eax,ecx                 ; reach = ly / sec (sec != 0 here)
         cdq                             ; edx = 0 (ly < 2^31)
         div     [dword fs:bp+TrigTables.sec_abs]
@@ -326,41 +373,29 @@ quad%1_shallow:
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
-        INSIDE_COUNT %3,TrigTables.xstep_y,1,quad%1_kept_yz
+        INSIDE_COUNT %3,1,quad%1_kept_yz
         WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
         X_LENGTH %2                     ; lx <= ly: hx wins
+        add     sp,6                    ; drop hy
+quad%1_xz_hit:
+        TEXWORD (1-%2)                  ; dx = hx's style, texcol
         jmp     quad%1_xz_wins
 quad%1_kept_yz:
-        mov     al,[first_face]         ; hy wins: its face, cross, ly
-        mov     esi,[first_cross]
-        mov     ecx,[first_length]
+        pop     dx                      ; hy wins: its style, texcol, ly
+        pop     ecx
         jmp     quad%1_yz_wins
 quad%1_no_yz:                           ; no hy: hx = ray_xz(..., NO_REACH)
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3
-        INSIDE_COUNT %3,TrigTables.xstep_y,0,quad%1_void
+        INSIDE_COUNT %3,0,quad%1_void
         WALK_XZ %4,(%2*2-1),quad%1_void,%3
         X_LENGTH %2                     ; ecx = lx
-        jmp     quad%1_xz_wins
+        jmp     quad%1_xz_hit
 ; nothing hit: style 0, texcol 0, d = MAX_DISTANCE - 1, side 0
 quad%1_void:
-        mov     bx,[slice_ptr]          ; bx = &v->slice[i]
+        SLICE_AT 0                      ; angle = a, side 0, pad 0
         mov     [word bx+Slice.style],0 ; style 0, texcol 0
-        mov     edx,[column_angle]      ; angle = a, side 0, pad 0
-        mov     [bx+Slice.angle],edx
         mov     dx,MAX_DISTANCE-1       ; d = MAX_DISTANCE - 1
-; v->slice[i].distance = d (dx); farthest = max(farthest, d); next column
-quad%1_store:
-        mov     [bx+Slice.distance],dx  ; distance
-        cmp     dx,[farthest]           ; if (d > farthest) farthest = d
-        jbe     short %%next
-        mov     [farthest],dx
-%%next: add     [word slice_ptr],Slice_size ; ++i
-        add     [word view_cos_ptr],4
-        add     bp,4                    ; ++a (a < ANGLES inside a run)
-        inc     [word column_angle]
-        dec     [word run_left]         ; the run's next column
-        jnz     quad%1_column
-        jmp     next_run
+        jmp     quad%1_store
 %endmacro
 
 ; The axis angle 90q: one ray, step 0 (the tables' 0 there), NO_REACH: the
@@ -370,6 +405,7 @@ quad%1_store:
 %macro AXIS_XZ 4
 quad%1_axis:
         mov     esi,[pov_y16]           ; cross = y << 16 (step 0)
+        mov     ebx,[fs:bp+TrigTables.xstep_y] ; ebx = step (0)
         mov     cx,MAX_LINES            ; n = 65
         WALK_XZ %2,%3,quad%1_void,1
         X_LENGTH (1-%1/2)               ; east at 0, west at 180
@@ -378,6 +414,7 @@ quad%1_axis:
 %macro AXIS_YZ 4
 quad%1_axis:
         mov     esi,[pov_x16]           ; cross = x << 16 (step 0)
+        mov     ebx,[fs:bp+TrigTables.ystep_x] ; ebx = step (0)
         mov     cx,MAX_LINES            ; n = 65
         WALK_YZ %2,%3,quad%1_void,1
         Y_LENGTH (1-%1/2)               ; south at 90, north at 270
@@ -392,8 +429,8 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         USES    ebp, ebx, esi, edi
         mov     ax,[t]                  ; trig_base = t
         mov     [trig_base],ax
-        add     ax,TrigTables.view_cos  ; view_cos_ptr = &t->view_cos[0]
-        mov     [view_cos_ptr],ax
+        add     ax,TrigTables.view_cos  ; view_cos_off = &t->view_cos[0] (less bp, below)
+        mov     [view_cos_off],ax
         mov     eax,[x]                 ; pov_x16 = x << 16
         shl     eax,16
         mov     [pov_x16],eax
@@ -434,70 +471,94 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         mov     [ray_south+RayStart.first],eax
         sub     cx,MAP_CELLS            ;   di = &ywall[along + 64] - 64
         mov     [ray_south+RayStart.map],cx
-        mov     ax,[v]                  ; slice_ptr = &v->slice[0]
-        mov     [slice_ptr],ax
         mov     [word farthest],0       ; farthest = 0
         mov     [word columns_left],VIEW_W ; all columns to cast
         movzx   eax,[word angle]        ; a = angle - HALF_FOV
         sub     ax,HALF_FOV
         jns     short @@a0              ; if (a < 0) a += ANGLES
         add     ax,ANGLES
-@@a0:   mov     [column_angle],eax
-        shl     ax,2                    ; bp = t + a * 4: the column's table index
+@@a0:   shl     ax,2                    ; bp = t + a * 4: the column's table index
         add     ax,[trig_base]
         mov     bp,ax
-; the runs: the columns up to the next axis angle (or the axis angle alone)
+        sub     [view_cos_off],bp       ; view_cos_off = &t->view_cos[0] - bp
+        add     ax,ax                   ; slice_off = &v->slice[0] - 2 * bp
+        neg     ax
+        add     ax,[v]
+        mov     [slice_off],ax
+        jmp     short next_run
+; all columns cast
+view_done:
+        movzx   edx,[word farthest]     ; v->farthest = farthest
+        mov     bx,[v]
+        mov     [bx+View.farthest],edx
+        RET
+; the runs: the columns up to the next multiple of 45 degrees (or that
+; angle alone: an axis angle, or 45 degrees into a quadrant)
 next_run:
         mov     cx,[columns_left]       ; all columns cast: done
-        jcxz    @@done
-        mov     ax,[column_angle]       ; a == ANGLES (after the last quadrant): a = 0
-        cmp     ax,ANGLES
-        jne     short @@quadrant
+        jcxz    view_done
+        mov     ax,bp                   ; a = (bp - t) / 4
+        sub     ax,[trig_base]
+        shr     ax,2
+        cmp     ax,ANGLES               ; a == ANGLES (after the last quadrant): a = 0
+        jne     short @@octant
         xor     ax,ax
-        mov     [column_angle],ax
-        mov     bp,[trig_base]          ; bp = t + 0 * 4
-@@quadrant:
-        xor     dx,dx                   ; ax = q = a / 90 degrees, dx = a % 90 degrees
-        mov     bx,ANGLE_90
+        mov     bp,[trig_base]          ; bp = t + 0 * 4: less by ANGLES * 4, so
+        add     [word view_cos_off],ANGLES*4 ;   view_cos_off gains that
+        add     [word slice_off],ANGLES*8 ;   and slice_off twice that
+@@octant:
+        xor     dx,dx                   ; ax = o = a / 45 degrees, dx = a % 45 degrees
+        mov     bx,ANGLE_90/2
         div     bx
-        mov     bx,ax                   ; bx = q
-        test    dx,dx                   ; a % 90 == 0: the axis angle alone
-        jnz     short @@run
-        mov     [word run_left],1       ; one column
-        dec     [word columns_left]
-        cmp     bl,1                    ; jump to q's axis ray
+        neg     dx                      ; n = 45 degrees - a % 45 degrees
+        add     dx,bx
+        cmp     dx,bx                   ; a % 45 degrees != 0: inside octant o
+        jb      short @@open
+        mov     dx,1                    ; on a multiple of 45 degrees: one column
+        shr     ax,1                    ; ax = q = o / 2; o odd: 45 degrees into q
+        jc      short @@run
+        dec     [word columns_left]     ; o even: the axis angle 90q alone
+        mov     edx,-10000h             ; ebp's upper half = -1: one column
+        mov     dx,bp
+        mov     ebp,edx
+        xchg    ax,bx                   ; bx = q: jump to q's axis ray
+        cmp     bl,1
         jb      quad0_axis
         je      quad1_axis
         cmp     bl,2
         je      quad2_axis
         jmp     quad3_axis
-@@run:  sub     dx,ANGLE_90             ; n = min(left, 90 degrees - a % 90)
-        neg     dx
-        cmp     dx,cx
-        jbe     short @@n
+@@open: cmp     dx,cx                   ; n = min(left, n)
+        jbe     short @@half
         mov     dx,cx
-@@n:    mov     [run_left],dx           ; run_left = n, columns_left -= n
-        sub     [columns_left],dx
-        cmp     bl,1                    ; jump to q's column loop
+@@half: shr     ax,1                    ; ax = q = o / 2
+@@run:  sub     [columns_left],dx       ; columns_left -= n
+        neg     dx                      ; ebp's upper half = -n: the run's count (bp
+        shl     edx,16                  ;   is below 65536 - 4 inside the tables: no
+        mov     dx,bp                   ;   carry from the lower half)
+        mov     ebp,edx
+; csc < sec is the same on the whole open octant (csc and sec are 1/|sin|
+; and 1/|cos| rounded, and |sin| - |cos| keeps its sign there): the run's
+; first angle decides it for all its columns, 45 degrees on its own
+        mov     edi,[fs:bp+TrigTables.csc_abs] ; edi < 0: shallow, !(csc < sec) (csc != 0
+        sub     edi,[fs:bp+TrigTables.sec_abs] ;   off the axes; both below 2^31)
+        not     edi                     ;   (di: the walks' own)
+        xchg    ax,bx                   ; bx = q: jump to q's column loop
+        cmp     bl,1
         jb      quad0_column
         je      quad1_column
         cmp     bl,2
         je      quad2_column
         jmp     quad3_column
 
-@@done: movzx   edx,[word farthest]     ; v->farthest = farthest
-        mov     bx,[slice_ptr]          ; bx = &v->slice[VIEW_W] = &v->farthest
-        mov     [bx],edx
-        RET
-
         QUAD    0,1,1,ray_east,ray_south ; east, south
         QUAD    1,0,1,ray_west,ray_south ; west, south
         QUAD    2,0,0,ray_west,ray_north ; west, north
         QUAD    3,1,0,ray_east,ray_north ; east, north
-        AXIS_XZ 0,ray_east,1,quad0_xz_wins ; 0: east
-        AXIS_YZ 1,ray_south,64,quad1_yz_wins ; 90: south
-        AXIS_XZ 2,ray_west,-1,quad2_xz_wins ; 180: west
-        AXIS_YZ 3,ray_north,-64,quad3_yz_wins ; 270: north
+        AXIS_XZ 0,ray_east,1,quad0_xz_hit ; 0: east
+        AXIS_YZ 1,ray_south,64,quad1_yz_hit ; 90: south
+        AXIS_XZ 2,ray_west,-1,quad2_xz_hit ; 180: west
+        AXIS_YZ 3,ray_north,-64,quad3_yz_hit ; 270: north
 ENDP    asm_gen_view
 
         END
