@@ -74,7 +74,6 @@ trig_base       dw ?                    ; const TrigTables AUX *t
 slice_off       dw ?                    ; &v->slice[i] - 2 * bp (the same until a wraps)
 view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
-farthest        dw ?                    ; farthest so far
 
         CODESEG
 
@@ -291,7 +290,7 @@ ENDIF
 ;   quad%1_kept_yz   the first ray's YZ hit is
 ;   quad%1_no_xz     the first ray (XZ) found nothing: YZ alone
 ;   quad%1_no_yz     the first ray (YZ) found nothing: XZ alone
-;   quad%1_void      nothing at all;  quad%1_store: d, farthest, next column
+;   quad%1_void      nothing at all;  quad%1_store: d, next column
 ;   quad%1_clamp     d outside MIN_DISTANCE..MAX_DISTANCE-1
 ; register map of the column loop:
 ;   fs:bp = t + a * 4 (the column's entry in every table)    esi = cross (16.16)
@@ -335,13 +334,10 @@ quad%1_kept_xz:
         pop     ecx
 quad%1_xz_wins:
         EMIT_SLICE %1,0,0
-; v->slice[i].distance = d (dx); farthest = max(farthest, d); next column
+; v->slice[i].distance = d (dx); next column
 quad%1_store:
         mov     [bx+Slice.distance],dx  ; distance
-        cmp     dx,[farthest]           ; if (d > farthest) farthest = d
-        jbe     short %%next
-        mov     [farthest],dx
-%%next: add     ebp,10004h              ; ++i, ++a: bp += 4 (a < ANGLES inside a run), and the
+        add     ebp,10004h              ; ++i, ++a: bp += 4 (a < ANGLES inside a run), and the
         jnc     quad%1_column           ;   run's count in the upper half: next column
         jmp     next_run
 quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
@@ -471,7 +467,6 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         mov     [ray_south+RayStart.first],eax
         sub     cx,MAP_CELLS            ;   di = &ywall[along + 64] - 64
         mov     [ray_south+RayStart.map],cx
-        mov     [word farthest],0       ; farthest = 0
         mov     [word columns_left],VIEW_W ; all columns to cast
         movzx   eax,[word angle]        ; a = angle - HALF_FOV
         sub     ax,HALF_FOV
@@ -488,9 +483,6 @@ PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
         jmp     short next_run
 ; all columns cast
 view_done:
-        movzx   edx,[word farthest]     ; v->farthest = farthest
-        mov     bx,[v]
-        mov     [bx+View.farthest],edx
         RET
 ; the runs: the columns up to the next multiple of 45 degrees (or that
 ; angle alone: an axis angle, or 45 degrees into a quadrant)

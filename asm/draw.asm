@@ -67,7 +67,7 @@ PROC    asm_draw_walls v:word, height:word, textures:word, screen:word
         mov     dx,[textures]           ; dx = textures - TEXTURE_BYTES (style 1 at 0)
         sub     dx,TEXTURE_BYTES
         mov     di,[screen]             ; di = screen + i, i = 0
-        lea     ax,[bp+View.farthest]   ; slices_end = &v->slice[VIEW_W]
+        lea     ax,[bp+View_size]       ; slices_end = &v->slice[VIEW_W]
         mov     [slices_end],ax
         mov     ax,gs                   ; ds = FRAME (the scalers' stores)
         mov     ds,ax
@@ -194,7 +194,7 @@ IFNDEF RC_NO_EFFECTS
         mov     di,[screen]             ; di = screen + i, i = 0
         mov     ax,[textures]           ; style_base[s] = textures + (s-1) * TEXTURE_BYTES
         call    fill_style_base
-        lea     ax,[bp+View.farthest]   ; slices_end = &v->slice[VIEW_W]
+        lea     ax,[bp+View_size]       ; slices_end = &v->slice[VIEW_W]
         mov     [slices_end],ax
         mov     ax,gs                   ; ds = FRAME (the lit scalers' stores, xlatb)
         mov     ds,ax
@@ -368,7 +368,7 @@ IF %1
         mov     cl,[shift]              ; cl = shift
         mov     ch,[side_mask]          ; ch = side_mask
 ENDIF
-        lea     ax,[bx+View.farthest]   ; slices_end = &v->slice[VIEW_W]
+        lea     ax,[bx+View_size]       ; slices_end = &v->slice[VIEW_W]
         mov     [slices_end],ax
 ; register map of the column loop:
 ;   ds:bx = &v->slice[i]    gs:di = screen + i    al = the colour

@@ -100,7 +100,6 @@ cam_ptr         dw ?                    ; &c->camera[i]
 quarter_ptr     dw ?                    ; &c->quarter[i]
 slice_ptr       dw ?                    ; &v->slice[i]
 columns_left    dw ?                    ; columns still to cast
-farthest        dw ?                    ; farthest so far
 view_angle      dw ?                    ; the POV's angle
 pov_x_lo        db ?                    ; x & 255: the texture column's base
 pov_y_lo        db ?                    ; y & 255
@@ -146,8 +145,22 @@ PROC    clamp_distance NEAR
 @@d:    RET
 ENDP    clamp_distance
 
-; v->slice[i] = {style bl, texcol dl, d si, angle ax, side bh, 0}; farthest
-; = max(farthest, d); ++i.
+; store_slice with angle qa = view_angle + quarter[i] (quarter_ptr),
+; wrapped to 0..ANGLES-1 as the C++ wraps it; quarter_ptr to the next column.
+PROC    store_quartered NEAR
+        mov     di,[quarter_ptr]        ; qa = angle + quarter[i]
+        mov     ax,[di]
+        add     ax,[view_angle]
+        jns     short @@pos             ; qa < 0: qa += ANGLES
+        add     ax,ANGLES
+@@pos:  cmp     ax,ANGLES               ; qa >= ANGLES: qa -= ANGLES
+        jl      short @@qa
+        sub     ax,ANGLES
+@@qa:   add     [word quarter_ptr],2    ; the next column's quarter
+        jmp     store_slice             ; v->slice[i] (its RET is ours)
+ENDP    store_quartered
+
+; v->slice[i] = {style bl, texcol dl, d si, angle ax, side bh, 0}; ++i.
 PROC    store_slice NEAR
         mov     di,[slice_ptr]          ; di = &v->slice[i]
         mov     [di+Slice.style],bl     ; style, texcol, distance, angle
@@ -156,20 +169,9 @@ PROC    store_slice NEAR
         mov     [di+Slice.angle],ax
         mov     [di+Slice.side],bh      ; side, pad 0
         mov     [byte di+Slice.pad],0
-        cmp     si,[farthest]           ; if (d > farthest) farthest = d
-        jbe     short @@next
-        mov     [farthest],si
-@@next: add     [word slice_ptr],Slice_size ; ++i
+        add     [word slice_ptr],Slice_size ; ++i
         RET
 ENDP    store_slice
-
-; v->farthest = farthest (slice_ptr = &v->slice[VIEW_W] = &v->farthest).
-PROC    store_farthest NEAR
-        movzx   edx,[word farthest]     ; v->farthest = farthest
-        mov     bx,[slice_ptr]
-        mov     [bx],edx
-        RET
-ENDP    store_farthest
 
 ; ---- dda ---------------------------------------------------------------
 
@@ -248,7 +250,6 @@ PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:wo
         mov     [quarter_ptr],ax
         mov     ax,[v]                  ; slice_ptr = &v->slice[0]
         mov     [slice_ptr],ax
-        mov     [word farthest],0       ; farthest = 0
         mov     [word columns_left],VIEW_W
 ; each column: its direction, the four distances, then its quadrant's walk
 dda_column:
@@ -370,20 +371,10 @@ dda_emit:
         shr     esi,16
         call    clamp_distance
 dda_store:
-        mov     di,[quarter_ptr]        ; qa = angle + c->quarter[i], wrapped to 0..ANGLES-1
-        mov     ax,[di]
-        add     ax,[view_angle]
-        jns     short @@pos
-        add     ax,ANGLES
-@@pos:  cmp     ax,ANGLES
-        jl      short @@qa
-        sub     ax,ANGLES
-@@qa:   call    store_slice
+        call    store_quartered         ; v->slice[i], angle + c->quarter[i]
         add     [word cam_ptr],4        ; ++i
-        add     [word quarter_ptr],2
         dec     [word columns_left]
         jnz     dda_column
-        call    store_farthest
         RET
 ENDP    view_dda
 
@@ -600,7 +591,6 @@ PROC    view_fine FAR w:word, f:word, x:dword, y:dword, angle:dword, v:word
         mov     [fine_map+6],cx
         mov     ax,[v]                  ; slice_ptr = &v->slice[0]
         mov     [slice_ptr],ax
-        mov     [word farthest],0       ; farthest = 0
         mov     [word columns_left],VIEW_W
 ; each column: its ray, the major then the minor walk, the nearer hit
 fine_column:
@@ -730,7 +720,6 @@ fine_column:
         add     [word cos_ptr],4
         dec     [word columns_left]
         jnz     fine_column
-        call    store_farthest
         RET
 ENDP    view_fine
 
@@ -888,7 +877,6 @@ PROC    view_float FAR w:word, x:dword, y:dword, angle:dword, v:word, quarter:wo
         mov     [quarter_ptr],ax
         mov     ax,[v]                  ; slice_ptr = &v->slice[0]
         mov     [slice_ptr],ax
-        mov     [word farthest],0       ; farthest = 0
         mov     [dword fl_o2],1-VIEW_W  ; 2i - (VIEW_W - 1), i = 0
 ; each column: D = (fc - o * s, fs + o * c), the two walks, the nearer hit
 float_column:
@@ -945,20 +933,10 @@ float_column:
         xor     dl,dl
         mov     si,MAX_DISTANCE-1
 @@angle:
-        mov     di,[quarter_ptr]        ; qa = angle + quarter[i], wrapped to 0..ANGLES-1
-        mov     ax,[di]
-        add     ax,[view_angle]
-        jns     short @@pos
-        add     ax,ANGLES
-@@pos:  cmp     ax,ANGLES
-        jl      short @@qa
-        sub     ax,ANGLES
-@@qa:   call    store_slice
-        add     [word quarter_ptr],2    ; ++i
-        add     [dword fl_o2],2
+        call    store_quartered         ; v->slice[i], angle + quarter[i]
+        add     [dword fl_o2],2         ; ++i
         cmp     [dword fl_o2],VIEW_W+1  ; i < VIEW_W: 2i - (VIEW_W - 1) < VIEW_W + 1
         jl      float_column
-        call    store_farthest
         RET
 ENDP    view_float
 

@@ -127,12 +127,10 @@ void gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angl
 {
     i32 a = angle - HALF_FOV; // column 0: 30 degrees left
     if (a < 0) a += ANGLES;
-    v->farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
         RayHit h = cast_ray(w, t, x, y, a);
         i32 d = h.style ? corrected_distance(t, h.length, i) : MAX_DISTANCE - 1;
         v->slice[i] = Slice{h.style, h.texcol, (u16)d, (i16)a, (u8)(h.style && !h.x_wall), 0};
-        if (d > v->farthest) v->farthest = d;
         if (++a == ANGLES) a = 0;
     }
 }

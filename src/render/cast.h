@@ -44,7 +44,6 @@ struct Slice {
 };
 struct View {
     Slice slice[VIEW_W];
-    i32 farthest; // the seed's FarthestWall
 };
 
 // GenView: one ray pair per column from (x, y) looking at `angle`.

@@ -184,7 +184,7 @@ void forget_fill(Engine *e)
 
 // The seed's DrawFrame, into the ScreenBuffer: ceiling and floor where this
 // frame's slices left them uncovered and the last frame's did not (the seed
-// filled whole rows down to FarthestWall's slice, every frame), then the
+// filled whole rows down to FarthestWall's slice every frame), then the
 // plan's wall drawer.
 static void draw_frame(Engine *e, u32 *t)
 {

@@ -70,8 +70,6 @@ void view_case(Engine *e, const Routines &ref, const Routines &test, Precision w
         log_column(log_column(line.str(" column ").num(i), " ref", p), " test", q);
         return mismatch(r, line);
     }
-    if (ref_view.farthest != test_view.farthest)
-        mismatch(r, line.str(" farthest ref ").num(ref_view.farthest).str(" test ").num(test_view.farthest));
 }
 
 // In the benchmark builds the face's rectangle lies over the view (320x160)
@@ -102,7 +100,6 @@ void spoil(const u8 FRAME *a, i32 sa, u8 AUX *b, i32 sb, i32 width, i32 rows)
 
 bool same_view(const View &a, const View &b)
 {
-    if (a.farthest != b.farthest) return false;
     for (int i = 0; i < VIEW_W; ++i) {
         const Slice &p = a.slice[i], &q = b.slice[i];
         if (p.style != q.style || p.texcol != q.texcol || p.distance != q.distance || p.angle != q.angle ||

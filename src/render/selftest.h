@@ -1,6 +1,6 @@
 // selftest.h -- /SELFTEST: one routine set (the 386 assembly) checked
 // against another (the C++ reference) inside the program, on the loaded
-// scene: whole Views (every Slice of >= 10,000 rays, and farthest), and
+// scene: whole Views (every Slice of >= 10,000 rays), and
 // whole frames -- the View, all ScreenBuffer bytes and the present blit into
 // video memory.
 #pragma once

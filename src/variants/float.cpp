@@ -74,7 +74,6 @@ void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *ra
     FloatFrame fr = float_frame(angle);
     double c = from_bits(fr.cos_bits), s = from_bits(fr.sin_bits), focal = from_bits(fr.focal_bits);
     double fc = focal * c, fs = focal * s;
-    v->farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
         double o = (2 * i - (VIEW_W - 1)) * 0.5;
         double dx = fc - o * s, dy = fs + o * c;
@@ -87,8 +86,7 @@ void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *ra
         i32 d = h.face ? (i32)(h.t * focal + 0.5) : 0; // t * focal <= the map's diagonal
         i32 qa = angle + variant_quarter_offset(i);
         qa = qa < 0 ? qa + ANGLES : qa >= ANGLES ? qa - ANGLES : qa;
-        d = finish_column(v, i, h.face, h.face ? col : 0, h.face && !on_x, d, qa, raw);
-        if (d > v->farthest) v->farthest = d;
+        finish_column(v, i, h.face, h.face ? col : 0, h.face && !on_x, d, qa, raw);
     }
     plat::fpu_restore(control);
 }

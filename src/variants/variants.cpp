@@ -241,7 +241,6 @@ u32 fine_length(i32 along, i32 p, fix12_20 sec)
 
 void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v, i32 *raw)
 {
-    v->farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
         i32 a = 4 * angle + f->offset[i];
         if (a < 0) a += FINE_ANGLES;
@@ -271,9 +270,7 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
             style = hy.face, len = ly, col = south ? (u8)(TEX - 1 - col) : col;
         }
         bool y_wall = style && !(hx.face && lx <= ly);
-        i32 d = finish_column(v, i, style, col, y_wall, style ? perp_units(len, f->view_cos[i]) : 0, fine_to_quarter(a),
-                              raw);
-        if (d > v->farthest) v->farthest = d;
+        finish_column(v, i, style, col, y_wall, style ? perp_units(len, f->view_cos[i]) : 0, fine_to_quarter(a), raw);
     }
 }
 
@@ -288,7 +285,6 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
 {
     const CameraTables *c = camera_tables();
     fix16_16 dir_x = (t->cosine[angle] + (1 << 13)) >> 14, dir_y = (t->sine[angle] + (1 << 13)) >> 14;
-    v->farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
         fix16_16 cam16 = c->camera[i]; // tan30 * cameraX
         fix16_16 rdx = fits32(dir_x - (((i64)dir_y * cam16 + 0x8000) >> 16));
@@ -340,8 +336,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
         }
         i32 qa = angle + c->quarter[i];
         qa = qa < 0 ? qa + ANGLES : qa >= ANGLES ? qa - ANGLES : qa;
-        i32 d = finish_column(v, i, style, col, y_wall, (perp + 0x8000) >> 16, qa, raw);
-        if (d > v->farthest) v->farthest = d;
+        finish_column(v, i, style, col, y_wall, (perp + 0x8000) >> 16, qa, raw);
     }
 }
 

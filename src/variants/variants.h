@@ -1,6 +1,6 @@
 // variants.h -- precision variants of GenView, chosen with /P:name.
 //
-// Each fills View[240] and FarthestWall exactly as gen_view (cast.cpp) does:
+// Each fills View[240] exactly as gen_view (cast.cpp) does:
 // Slice.angle in 1/4 degrees (the nearest one when the variant's ray is
 // finer), the same texture-column orientation, the MIN/MAX distance clamps
 // and style 0 for nothing hit.  docs/accuracy.md measures them.
@@ -66,9 +66,9 @@ void view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 ang
 void view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
 void view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v);
 
-// The shared ending of a column: clamps, Slice, farthest.  y_wall: the hit
-// is on a wall of constant y (sidelight darkens those).
-inline i32 finish_column(View *v, int i, u8 style, u8 texcol, bool y_wall, i32 raw_distance, i32 angle_q, i32 *raw)
+// The shared ending of a column: clamps, Slice.  y_wall: the hit is on a
+// wall of constant y (sidelight darkens those).
+inline void finish_column(View *v, int i, u8 style, u8 texcol, bool y_wall, i32 raw_distance, i32 angle_q, i32 *raw)
 {
     i32 d = !style                     ? MAX_DISTANCE - 1
         : raw_distance < MIN_DISTANCE  ? MIN_DISTANCE
@@ -76,5 +76,4 @@ inline i32 finish_column(View *v, int i, u8 style, u8 texcol, bool y_wall, i32 r
                                        : raw_distance;
     v->slice[i] = Slice{style, texcol, (u16)d, (i16)angle_q, (u8)(style && y_wall), 0};
     if (raw) raw[i] = style ? raw_distance : 0x7FFFFFFF;
-    return d;
 }

@@ -48,13 +48,6 @@ void bad_float(const WallMaps *w, i32 x, i32 y, i32 a, View *v)
     if (a == 600 && x == 575) v->slice[5].distance ^= 1;
 }
 
-// Right columns, wrong farthest everywhere.
-void bad_farthest(const WallMaps *w, const TrigTables *t, i32 x, i32 y, i32 a, View *v)
-{
-    gen_view(w, t, x, y, a, v);
-    v->farthest += 1;
-}
-
 // One wrong pixel at the top of column 100's slice when it has an odd
 // number of rows.
 void spoil_column_100(const View *v, const HeightTables *h, u8 *screen)
@@ -167,17 +160,6 @@ TEST(Selftest, CatchesAWrongVariant)
     EXPECT_NE(first.find("dda view 575 "), std::string::npos) << first;
     EXPECT_NE(first.find("float view 575 "), std::string::npos) << first;
     EXPECT_NE(first.find("column 3 "), std::string::npos) << first;
-}
-
-TEST(Selftest, CatchesAWrongFarthest)
-{
-    Loaded l;
-    Routines bad = CPP_ROUTINES;
-    bad.gen_view = bad_farthest;
-    SelftestResult r;
-    selftest_rays(l.e.get(), CPP_ROUTINES, bad, &r);
-    EXPECT_EQ(r.mismatches, 384u);
-    EXPECT_NE(std::string(r.first.c_str()).find("farthest ref "), std::string::npos) << r.first.c_str();
 }
 
 TEST(Selftest, CatchesAWrongBlit)

@@ -50,6 +50,21 @@ TEST_F(Trig, ViewCosineCoversTheFieldOfView)
     EXPECT_EQ(t->view_cos[VIEW_W / 2], 1 << 30);
 }
 
+// asm/cast.asm casts in runs of one open octant and tests cast_ray's
+// steep/shallow choice (csc && csc < sec) once a run: it must not change
+// inside an octant.  The rounded tables keep 1/|sin| and 1/|cos| in order
+// there; 45 degrees is a run of its own.
+TEST_F(Trig, SteepOrShallowIsTheSameAcrossEachOpenOctant)
+{
+    const i32 OCTANT = ANGLE_90 / 2;
+    for (i32 o = 0; o < 8; ++o) {
+        auto steep = [&](i32 a) { return t->csc_abs[a] && t->csc_abs[a] < t->sec_abs[a]; };
+        bool first = steep(o * OCTANT + 1);
+        EXPECT_EQ(first, o % 4 == 1 || o % 4 == 2) << "octant " << o; // 45..135 degrees and 225..315: steep
+        for (i32 a = o * OCTANT + 1; a < (o + 1) * OCTANT; ++a) EXPECT_EQ(steep(a), first) << "angle " << a;
+    }
+}
+
 TEST(Heights, HeightIsScaleOverDistanceAndScaleNeverOverrunsATexture)
 {
     HeightTables h;

@@ -46,10 +46,8 @@ std::string check_pov(Precision p, const World &w, int x, int y, int a)
     run(p, w, x, y, a, &v, raw);
     std::ostringstream out;
     if (range_violations != before) out << " [" << range_violations - before << " intermediates beyond 32 bits]";
-    i32 farthest = 0;
     for (int i = 0; i < VIEW_W; ++i) {
         ColumnCheck c = check_column(p, w, x, y, a, i, v, raw, heights());
-        farthest = std::max<i32>(farthest, v.slice[i].distance);
         if (c.see_through) out << " col " << i << ": see-through (exact " << c.exact_perp << ")";
         else if (!c.style_ok) out << " col " << i << ": style " << (int)v.slice[i].style;
         else if (c.exact_hit && c.dist_err > std::max(1.5, 0.01 * c.exact_perp))
@@ -59,7 +57,6 @@ std::string check_pov(Precision p, const World &w, int x, int y, int a)
             out << " col " << i << ": unclamped";
         if (v.slice[i].texcol >= TEX) out << " col " << i << ": texcol";
     }
-    if (farthest != v.farthest) out << " farthest " << v.farthest << " vs " << farthest;
     return out.str();
 }
 

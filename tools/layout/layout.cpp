@@ -163,7 +163,6 @@ int main(int argc, char **argv)
     {
         Struc s("View", sizeof(View)); // render/cast.h
         FIELD(s, View, slice, "Slice[VIEW_W]");
-        FIELD(s, View, farthest, "the seed's FarthestWall");
     }
     {
         Struc s("TrigTables", sizeof(TrigTables)); // render/tables.h, in AUX
