@@ -6,7 +6,8 @@
 ; Where they differ from the C++ in *how* (never in what):
 ;  * dda: xwall and ywall share one cell pointer (xwall[row * 64 + k],
 ;    ywall[k * 64 + column]: both are map_y * 64 + map_x, plus 1 east or
-;    64 south: the faces' offsets are in si and di).  The C++'s test side >= FAR_LIMIT before a boundary is not
+;    64 south), and each quadrant has its own walk (DDA_QUAD): the steps
+;    and the faces' offsets are constants.  The C++'s test side >= FAR_LIMIT before a boundary is not
 ;    made: the larger direction component is at least 46000 (|dir| = 1, the
 ;    plane at right angles), so that axis's 65 boundaries lie within 65 *
 ;    2^38 / 46000 < 2^29 = FAR_LIMIT and its map border (EDGE) ends the walk
@@ -69,7 +70,6 @@ units_w         dd ?                    ; dda: x & 63, west
 units_s         dd ?                    ; dda: 64 - (y & 63), south
 units_n         dd ?                    ; dda: y & 63, north
 side_x          dd ?                    ; dda: to the first x boundary
-delta_y         dd ?                    ; dda: 64 / |rdy|
 pov_x16         dd ?                    ; fine: x << 16
 pov_y16         dd ?                    ; fine: y << 16
 angle4          dd ?                    ; fine: 4 * angle
@@ -94,8 +94,8 @@ wall_base       dw ?                    ; fine: w
 offset_ptr      dw ?                    ; fine: &f->offset[i]
 cos_ptr         dw ?                    ; fine: &f->view_cos[i]
 cell0           dw ?                    ; dda: w + (y >> 6) * 64 + (x >> 6)
-x_step          dw ?                    ; dda: map_x's step, +-1
-y_step          dw ?                    ; dda: map_y's, +-64
+dda_c           dw ?                    ; dda: c
+dda_v           dw ?                    ; dda: v
 cam_ptr         dw ?                    ; &c->camera[i]
 quarter_ptr     dw ?                    ; &c->quarter[i]
 slice_ptr       dw ?                    ; &v->slice[i]
@@ -175,8 +175,8 @@ ENDP    store_slice
 
 ; ---- dda ---------------------------------------------------------------
 
-; ecx = per_cell(m), edi = first_boundary(units, m) for m = esi = |r|
-; (16.16) and units = edi (0..64), as variants.cpp.  m > 2^9 (the usual
+; ecx = per_cell(m), ebx = first_boundary(units, m) for m = esi = |r|
+; (16.16) and units = ebx (0..64), as variants.cpp.  m > 2^9 (the usual
 ; case) needs no test: units < m, and units * 2^32 / m < 2^29 = FAR_LIMIT.
 ; Clobbers eax, edx.
 PROC    dda_axis NEAR
@@ -186,24 +186,88 @@ PROC    dda_axis NEAR
         xor     eax,eax
         div     esi
         mov     ecx,eax
-        mov     edx,edi                 ; side = (units << 32) / m
+        mov     edx,ebx                 ; side = (units << 32) / m
         xor     eax,eax
         div     esi
-        mov     edi,eax
+        mov     ebx,eax
         RET
 @@far:  mov     ecx,FAR_LIMIT           ; delta = FAR_LIMIT
-        cmp     edi,esi                 ; units >= m: side = FAR_LIMIT
+        cmp     ebx,esi                 ; units >= m: side = FAR_LIMIT
         jae     short @@cap
-        mov     edx,edi                 ; q = (units << 32) / m (< 2^32: units < m)
+        mov     edx,ebx                 ; q = (units << 32) / m (< 2^32: units < m)
         xor     eax,eax
         div     esi
         cmp     eax,ecx                 ; q > FAR_LIMIT: FAR_LIMIT
         jbe     short @@q
 @@cap:  mov     eax,ecx
-@@q:    mov     edi,eax                 ; side = q
+@@q:    mov     ebx,eax                 ; side = q
         RET
 ENDP    dda_axis
 
+; One quadrant's walk and hits (%1: its name, %2: east 1 or west 0, %3:
+; south 1 or north 0): the steps and the faces' offsets are constants.
+; Enters with ecx = side_x, edx = side_y, ebp = delta_x, esi = delta_y,
+; bx = cell0, al = 0; leaves for dda_emit (cl = style, ch = side, dl =
+; texcol, esi = perp) or dda_void.
+%macro DDA_QUAD 3
+; register map of the walk:
+;   ecx = side_x    edx = side_y    ebp = delta_x    esi = delta_y (16.16 units)
+;   ds:bx = w + map_y * 64 + map_x    al = face (0 until one)    edi = i
+        cmp     ecx,edx                 ; side_x >= side_y: a y boundary first
+        jge     short dda_y%1
+dda_x%1:
+        or      al,[bx+WallMaps.xwall+%2] ; f = xwall[map_y * 64 + map_x + east]
+        jnz     short dda_xhit%1
+IF %2
+        inc     bx                      ; map_x += 1 (east)
+ELSE
+        dec     bx                      ; map_x -= 1 (west)
+ENDIF
+        add     ecx,ebp                 ; side_x += delta_x
+        cmp     ecx,edx                 ; side_x < side_y: the next x boundary
+        jl      short dda_x%1
+dda_y%1:
+        or      al,[bx+WallMaps.ywall+%3*MAP_CELLS] ; f = ywall[(map_y + south) * 64 + map_x]
+        jnz     short dda_yhit%1
+IF %3
+        add     bx,MAP_CELLS            ; map_y += 1 (south)
+ELSE
+        sub     bx,MAP_CELLS            ; map_y -= 1 (north)
+ENDIF
+        add     edx,esi                 ; side_y += delta_y
+        cmp     ecx,edx                 ; side_x >= side_y: the next y boundary
+        jge     short dda_y%1
+        jmp     short dda_x%1
+; the hits: al = face (EDGE: nothing)
+dda_xhit%1:
+        cmp     al,EDGE                 ; the map border: nothing
+        je      dda_void
+        mov     esi,ecx                 ; perp = side_x
+        mov     cl,al                   ; cl = style, ch = side 0 (X wall)
+        xor     ch,ch
+        mov     eax,[ray_dy]            ; edx = (perp * rdy) >> 32
+        imul    esi
+        add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
+        and     dl,TEX-1
+IF %2 = 0
+        xor     dl,TEX-1                ; west: col = 63 - col
+ENDIF
+        jmp     dda_emit
+dda_yhit%1:
+        cmp     al,EDGE                 ; the map border: nothing
+        je      dda_void
+        mov     esi,edx                 ; perp = side_y
+        mov     cl,al                   ; cl = style, ch = side 1 (Y wall)
+        mov     ch,1
+        mov     eax,[ray_dx]            ; edx = (perp * rdx) >> 32
+        imul    esi
+        add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
+        and     dl,TEX-1
+IF %3
+        xor     dl,TEX-1                ; south: col = 63 - col
+ENDIF
+        jmp     dda_emit
+%endmacro
 
 ; extern "C" void asm_view_dda(const WallMaps *w, const TrigTables AUX *t,
 ;                              const CameraTables *c, i32 x, i32 y,
@@ -244,17 +308,16 @@ PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:wo
         add     ax,cx
         add     ax,[w]
         mov     [cell0],ax
-        mov     ax,[c]                  ; cam_ptr = &c->camera[0]
-        mov     [cam_ptr],ax
-        add     ax,CameraTables.quarter ; quarter_ptr = &c->quarter[0]
-        mov     [quarter_ptr],ax
-        mov     ax,[v]                  ; slice_ptr = &v->slice[0]
-        mov     [slice_ptr],ax
-        mov     [word columns_left],VIEW_W
-; each column: its direction, the four distances, then its quadrant's walk
+        mov     ax,[c]                  ; dda_c = c, dda_v = v (bp is delta_x in the loop)
+        mov     [dda_c],ax
+        mov     ax,[v]
+        mov     [dda_v],ax
+        xor     edi,edi                 ; i = 0
+; each column: its direction, the four distances, then its quadrant's walk;
+; edi = i throughout
 dda_column:
-        mov     si,[cam_ptr]            ; ecx = cam16 = c->camera[i]
-        mov     ecx,[si+CameraTables.camera]
+        movzx   ebx,[word dda_c]        ; ecx = cam16 = c->camera[i]
+        mov     ecx,[ebx+edi*4+CameraTables.camera]
         mov     eax,[dir_y]             ; eax = (dir_y * cam16 + 0x8000) >> 16
         imul    ecx
         add     eax,8000h
@@ -275,106 +338,72 @@ dda_column:
         xor     eax,edx
         sub     eax,edx
         mov     esi,eax
-        mov     edi,[units_w]           ; units = east ? units_e : units_w
-        test    ebx,ebx
+        test    ebx,ebx                 ; units = east ? units_e : units_w
+        mov     ebx,[units_w]
         jle     short @@w
-        mov     edi,[units_e]
+        mov     ebx,[units_e]
 @@w:    call    dda_axis                ; ebp = delta_x, side_x
         mov     ebp,ecx
-        mov     [side_x],edi
+        mov     [side_x],ebx
         mov     eax,[ray_dy]            ; esi = |rdy|
         cdq
-        xor     eax,edx
+        mov     ebx,[units_n]           ; units = south ? units_s : units_n
+        test    eax,eax
+        jle     short @@n
+        mov     ebx,[units_s]
+@@n:    xor     eax,edx
         sub     eax,edx
         mov     esi,eax
-        mov     edi,[units_n]           ; units = south ? units_s : units_n
-        cmp     [dword ray_dy],0
-        jle     short @@n
-        mov     edi,[units_s]
-@@n:    call    dda_axis                ; edx = side_y, delta_y
-        mov     edx,edi
-        mov     [delta_y],ecx
+        call    dda_axis                ; esi = delta_y, edx = side_y
+        mov     esi,ecx
+        mov     edx,ebx
         mov     ecx,[side_x]            ; ecx = side_x
-        mov     si,1                    ; east: si = 1 (xwall[.. + 1]), step +1
-        mov     [x_step],si
-        cmp     [dword ray_dx],0
-        jg      short @@e
-        xor     si,si                   ; west: si = 0, step -1
-        mov     [word x_step],-1
-@@e:    mov     di,WallMaps.ywall+MAP_CELLS ; south: di = ywall + 64, step +64
-        mov     [word y_step],MAP_CELLS
-        cmp     [dword ray_dy],0
-        jg      short @@s
-        mov     di,WallMaps.ywall       ; north: di = ywall, step -64
-        mov     [word y_step],-MAP_CELLS
-@@s:    mov     bx,[cell0]              ; bx = &xwall[map_y * 64 + map_x]
+        mov     bx,[cell0]              ; bx = &xwall[map_y * 64 + map_x]
         xor     al,al                   ; f = 0
-        cmp     ecx,edx                 ; side_x < side_y: an x boundary first
-        jge     short @@y
-; register map of the walk:
-;   ecx = side_x    edx = side_y    ebp = delta_x (16.16 units)    ds:bx = w + map_y * 64 + map_x
-;   si = east (the x face's offset)    di = ywall + south * 64    al = face (0 until one)
-@@x:    or      al,[bx+si]              ; f = xwall[map_y * 64 + map_x + east]
-        jnz     short dda_xhit
-        add     bx,[x_step]             ; map_x += east ? 1 : -1
-        add     ecx,ebp                 ; side_x += delta_x
-        cmp     ecx,edx                 ; side_x < side_y: the next x boundary
-        jl      @@x
-@@y:    or      al,[bx+di]              ; f = ywall[(map_y + south) * 64 + map_x]
-        jnz     short dda_yhit
-        add     bx,[y_step]             ; map_y += south ? 1 : -1
-        add     edx,[delta_y]           ; side_y += delta_y
-        cmp     ecx,edx                 ; side_x >= side_y: the next y boundary
-        jge     @@y
-        jmp     @@x
-
-; the hits: al = face (EDGE: nothing), ecx = side_x, edx = side_y
-dda_xhit:
-        cmp     al,EDGE                 ; the map border: nothing
-        je      short dda_void
-        mov     bl,al                   ; bl = style, bh = side 0 (X wall)
-        xor     bh,bh
-        mov     esi,ecx                 ; perp = side_x
-        mov     eax,[ray_dy]            ; edx = (perp * rdy) >> 32
-        imul    esi
-        add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
-        and     dl,TEX-1
-        cmp     [dword ray_dx],0        ; west: col = 63 - col
-        jg      short dda_emit
-        xor     dl,TEX-1
-        jmp     short dda_emit
-dda_yhit:
-        cmp     al,EDGE                 ; the map border: nothing
-        je      short dda_void
-        mov     bl,al                   ; bl = style, bh = side 1 (Y wall)
-        mov     bh,1
-        mov     esi,edx                 ; perp = side_y
-        mov     eax,[ray_dx]            ; edx = (perp * rdx) >> 32
-        imul    esi
-        add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
-        and     dl,TEX-1
-        cmp     [dword ray_dy],0        ; south: col = 63 - col
-        jle     short dda_emit
-        xor     dl,TEX-1
-        jmp     short dda_emit
+        cmp     [dword ray_dx],0        ; the quadrant's walk: east or west,
+        jle     dda_west
+        cmp     [dword ray_dy],0        ;   south or north
+        jle     dda_en
+        DDA_QUAD es,1,1
+dda_en: DDA_QUAD en,1,0
+dda_west:
+        cmp     [dword ray_dy],0        ; west: south or north
+        jle     dda_wn
+        DDA_QUAD ws,0,1
+dda_wn: DDA_QUAD wn,0,0
 
 ; nothing hit: style 0, texcol 0, side 0, d = MAX_DISTANCE - 1
 dda_void:
-        xor     bx,bx                   ; style 0, side 0
+        xor     cx,cx                   ; style 0, side 0
         xor     dl,dl                   ; texcol 0
         mov     si,MAX_DISTANCE-1       ; d = MAX_DISTANCE - 1
         jmp     short dda_store
-; the column's end (finish_column): bl = style, dl = texcol, bh = side,
+; the column's end (finish_column): cl = style, dl = texcol, ch = side,
 ; esi = perp (16.16)
 dda_emit:
         add     esi,8000h               ; d = (perp + 0x8000) >> 16, clamped
         shr     esi,16
         call    clamp_distance
 dda_store:
-        call    store_quartered         ; v->slice[i], angle + c->quarter[i]
-        add     [word cam_ptr],4        ; ++i
-        dec     [word columns_left]
-        jnz     dda_column
+        movzx   ebx,[word dda_c]        ; qa = angle + c->quarter[i]
+        mov     ax,[ebx+edi*2+CameraTables.quarter]
+        add     ax,[view_angle]
+        jns     short @@pos             ; qa < 0: qa += ANGLES
+        add     ax,ANGLES
+@@pos:  cmp     ax,ANGLES               ; qa >= ANGLES: qa -= ANGLES
+        jl      short @@qa
+        sub     ax,ANGLES
+@@qa:   movzx   ebx,[word dda_v]        ; bx = &v->slice[i]
+        lea     bx,[ebx+edi*8+View.slice]
+        mov     [bx+Slice.style],cl     ; style, texcol, distance, angle
+        mov     [bx+Slice.texcol],dl
+        mov     [bx+Slice.distance],si
+        mov     [bx+Slice.angle],ax
+        mov     [bx+Slice.side],ch      ; side, pad 0
+        mov     [byte bx+Slice.pad],0
+        inc     di                      ; ++i
+        cmp     di,VIEW_W
+        jb      dda_column
         RET
 ENDP    view_dda
 
