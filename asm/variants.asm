@@ -204,8 +204,36 @@ PROC    dda_axis NEAR
         RET
 ENDP    dda_axis
 
+; One x boundary of quadrant %1 (east %2): the face, the step; flags of
+; cmp side_x, side_y for the next.
+%macro DDA_XSTEP 2
+        or      al,[bx+WallMaps.xwall+%2] ; f = xwall[map_y * 64 + map_x + east]
+        jnz     short dda_xhit%1
+IF %2
+        inc     bx                      ; map_x += 1 (east)
+ELSE
+        dec     bx                      ; map_x -= 1 (west)
+ENDIF
+        add     ecx,ebp                 ; side_x += delta_x
+        cmp     ecx,edx                 ; side_x < side_y: an x boundary next
+%endmacro
+
+; One y boundary of quadrant %1 (south %2), as DDA_XSTEP.
+%macro DDA_YSTEP 2
+        or      al,[bx+WallMaps.ywall+%2*MAP_CELLS] ; f = ywall[(map_y + south) * 64 + map_x]
+        jnz     short dda_yhit%1
+IF %2
+        add     bx,MAP_CELLS            ; map_y += 1 (south)
+ELSE
+        sub     bx,MAP_CELLS            ; map_y -= 1 (north)
+ENDIF
+        add     edx,esi                 ; side_y += delta_y
+        cmp     ecx,edx                 ; side_x >= side_y: a y boundary next
+%endmacro
+
 ; One quadrant's walk and hits (%1: its name, %2: east 1 or west 0, %3:
-; south 1 or north 0): the steps and the faces' offsets are constants.
+; south 1 or north 0): the steps and the faces' offsets are constants,
+; and each axis's loop is unrolled twice (half the taken jumps).
 ; Enters with ecx = side_x, edx = side_y, ebp = delta_x, esi = delta_y,
 ; bx = cell0, al = 0; leaves for dda_emit (cl = style, ch = side, dl =
 ; texcol, esi = perp) or dda_void.
@@ -216,26 +244,14 @@ ENDP    dda_axis
         cmp     ecx,edx                 ; side_x >= side_y: a y boundary first
         jge     short dda_y%1
 dda_x%1:
-        or      al,[bx+WallMaps.xwall+%2] ; f = xwall[map_y * 64 + map_x + east]
-        jnz     short dda_xhit%1
-IF %2
-        inc     bx                      ; map_x += 1 (east)
-ELSE
-        dec     bx                      ; map_x -= 1 (west)
-ENDIF
-        add     ecx,ebp                 ; side_x += delta_x
-        cmp     ecx,edx                 ; side_x < side_y: the next x boundary
+        DDA_XSTEP %1,%2                 ; an x boundary
+        jge     short dda_y%1           ; then a y boundary, or
+        DDA_XSTEP %1,%2                 ;   another x boundary
         jl      short dda_x%1
 dda_y%1:
-        or      al,[bx+WallMaps.ywall+%3*MAP_CELLS] ; f = ywall[(map_y + south) * 64 + map_x]
-        jnz     short dda_yhit%1
-IF %3
-        add     bx,MAP_CELLS            ; map_y += 1 (south)
-ELSE
-        sub     bx,MAP_CELLS            ; map_y -= 1 (north)
-ENDIF
-        add     edx,esi                 ; side_y += delta_y
-        cmp     ecx,edx                 ; side_x >= side_y: the next y boundary
+        DDA_YSTEP %1,%3                 ; a y boundary
+        jl      short dda_x%1           ; then an x boundary, or
+        DDA_YSTEP %1,%3                 ;   another y boundary
         jge     short dda_y%1
         jmp     short dda_x%1
 ; the hits: al = face (EDGE: nothing)
