@@ -176,12 +176,13 @@ ENDP    store_slice
 ; ---- dda ---------------------------------------------------------------
 
 ; ecx = per_cell(m), ebx = first_boundary(units, m) for m = esi = |r|
-; (16.16) and units = ebx (0..64), as variants.cpp.  m > 2^9 (the usual
-; case) needs no test: units < m, and units * 2^32 / m < 2^29 = FAR_LIMIT.
+; (16.16) and units = ebx (0..64), as variants.cpp; %1 names its labels
+; (it is written out in the column, no call).  m > 2^9 (the usual case)
+; needs no test: units < m, and units * 2^32 / m < 2^29 = FAR_LIMIT.
 ; Clobbers eax, edx.
-PROC    dda_axis NEAR
+%macro DDA_AXIS 1
         cmp     esi,200h                ; m <= 2^9: delta = FAR_LIMIT
-        jbe     short @@far
+        jbe     short dda_far%1
         mov     edx,40h                 ; delta = 2^38 / m (< 2^29)
         xor     eax,eax
         div     esi
@@ -190,19 +191,22 @@ PROC    dda_axis NEAR
         xor     eax,eax
         div     esi
         mov     ebx,eax
-        RET
-@@far:  mov     ecx,FAR_LIMIT           ; delta = FAR_LIMIT
+        jmp     short dda_axis%1
+dda_far%1:
+        mov     ecx,FAR_LIMIT           ; delta = FAR_LIMIT
         cmp     ebx,esi                 ; units >= m: side = FAR_LIMIT
-        jae     short @@cap
+        jae     short dda_cap%1
         mov     edx,ebx                 ; q = (units << 32) / m (< 2^32: units < m)
         xor     eax,eax
         div     esi
         cmp     eax,ecx                 ; q > FAR_LIMIT: FAR_LIMIT
-        jbe     short @@q
-@@cap:  mov     eax,ecx
-@@q:    mov     ebx,eax                 ; side = q
-        RET
-ENDP    dda_axis
+        jbe     short dda_q%1
+dda_cap%1:
+        mov     eax,ecx
+dda_q%1:
+        mov     ebx,eax                 ; side = q
+dda_axis%1:
+%endmacro
 
 ; One x boundary of quadrant %1 (east %2): the face, the step; flags of
 ; cmp side_x, side_y for the next.
@@ -358,7 +362,7 @@ dda_column:
         mov     ebx,[units_w]
         jle     short @@w
         mov     ebx,[units_e]
-@@w:    call    dda_axis                ; ebp = delta_x, side_x
+@@w:    DDA_AXIS 0                      ; ebp = delta_x, side_x
         mov     ebp,ecx
         mov     [side_x],ebx
         mov     eax,[ray_dy]            ; esi = |rdy|
@@ -370,7 +374,7 @@ dda_column:
 @@n:    xor     eax,edx
         sub     eax,edx
         mov     esi,eax
-        call    dda_axis                ; esi = delta_y, edx = side_y
+        DDA_AXIS 1                      ; esi = delta_y, edx = side_y
         mov     esi,ecx
         mov     edx,ebx
         mov     ecx,[side_x]            ; ecx = side_x
@@ -399,7 +403,12 @@ dda_void:
 dda_emit:
         add     esi,8000h               ; d = (perp + 0x8000) >> 16, clamped
         shr     esi,16
-        call    clamp_distance
+        cmp     esi,MIN_DISTANCE        ; d < MIN_DISTANCE: MIN_DISTANCE
+        jae     short @@min
+        mov     si,MIN_DISTANCE
+@@min:  cmp     esi,MAX_DISTANCE-1      ; d >= MAX_DISTANCE: MAX_DISTANCE - 1
+        jbe     short dda_store
+        mov     si,MAX_DISTANCE-1
 dda_store:
         movzx   ebx,[word dda_c]        ; qa = angle + c->quarter[i]
         mov     ax,[ebx+edi*2+CameraTables.quarter]
