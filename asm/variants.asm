@@ -493,6 +493,19 @@ ELSE
 ENDIF
 %endmacro
 
+; One boundary of a fine walk (major_walk, minor_walk): leaves for
+; fine_none once the cross is outside the map, for fine_hit on a face
+; (al), else k += dk.  %1 = the walk's axis (FINE_LINE).
+%macro FINE_PROBE 1
+        cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): nothing
+        jae     fine_none
+        FINE_LINE %1
+        mov     al,[bx+di]              ; f = map[line + k]
+        test    al,al
+        jnz     fine_hit
+        add     di,[cur_dk]             ; k += dk
+%endmacro
+
 ; The major walk (major_walk) of an XZ (%1 = 0) or YZ (%1 = 1) ray:
 ; returns al = face (0: none), esi = its cross, di = its boundary.
 %macro FINE_MAJOR 1
@@ -519,13 +532,7 @@ PROC    fine_major%1 NEAR
         mov     esi,eax
 ; register map of the walk:
 ;   esi = cross (16.16)    edx = +-step    ds:di = &map[k]    bx = line offset    al = face
-@@walk: cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): nothing
-        jae     fine_none
-        FINE_LINE %1
-        mov     al,[bx+di]              ; f = map[line + k]
-        test    al,al
-        jnz     fine_hit
-        add     di,[cur_dk]             ; k += dk
+@@walk: FINE_PROBE %1                    ; nothing, a face, or k += dk
         add     esi,edx                 ; cross +-= step
         jmp     @@walk
 ENDP    fine_major%1
@@ -557,13 +564,7 @@ PROC    fine_minor%1 NEAR
 ; register map of the walk:
 ;   esi = cross (16.16)    edx = rest - t (the carry of + r: rest + r >= t)
 ;   ecx = per.r    ds:di = &map[k]    bx = line offset    al = face
-@@walk: cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): nothing
-        jae     fine_none
-        FINE_LINE %1
-        mov     al,[bx+di]              ; f = map[line + k]
-        test    al,al
-        jnz     fine_hit
-        add     di,[cur_dk]             ; k += dk
+@@walk: FINE_PROBE %1                    ; nothing, a face, or k += dk
         add     edx,ecx                 ; rest += per.r; carry: rest >= t
         jnc     short @@nc
         sub     edx,[t_val]             ;   rest -= t (kept less t)
