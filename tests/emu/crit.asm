@@ -114,17 +114,10 @@ install:
 ; hex2: print al as two hex digits
 hex2:   push    ax
         shr     al,4
-        call    digit                   ; high nibble
+        call    put_hex_digit           ; high nibble
         pop     ax
-        and     al,0Fh                  ; low nibble
-digit:  add     al,'0'                  ; '0'..'9'
-        cmp     al,'9'
-        jbe     short @@out
-        add     al,7                    ; 'A'..'F'
-@@out:  mov     dl,al
-        mov     ah,2
-        int     21h                     ; putchar(digit)
-        ret
+        jmp     put_hex_digit           ; low nibble (its RET is ours)
+        INCLUDE "hexdigit.inc"
 
 installed: db   'CRIT installed',13,10,'$'
 callsmsg:  db   'CRIT calls=$'

@@ -22,7 +22,7 @@ const { attack } = require("./observed");
 
 function critCom() {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "crit-")), "CRIT.COM");
-  execFileSync("nasm", ["-t", "-f", "bin", path.join(__dirname, "crit.asm"), "-o", out]);
+  execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "crit.asm"), "-o", out]);
   return fs.readFileSync(out);
 }
 

@@ -16,7 +16,7 @@ let com = null;
 function vecCom() {
   if (!com) {
     const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "vec-")), "VEC.COM");
-    execFileSync("nasm", ["-t", "-f", "bin", path.join(__dirname, "vectors.asm"), "-o", out]);
+    execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "vectors.asm"), "-o", out]);
     com = fs.readFileSync(out);
   }
   return com;

@@ -108,17 +108,11 @@ hex4:   mov     cx,4                    ; for (4 digits, high first)
 @@digit:
         rol     ax,4                    ;   al low nibble = the next digit
         push    ax
-        and     al,0Fh
-        add     al,'0'                  ;   '0'..'9'
-        cmp     al,'9'
-        jbe     short @@out
-        add     al,7                    ;   'A'..'F'
-@@out:  mov     dl,al
-        mov     ah,2
-        int     21h                     ;   putchar(digit)
+        call    put_hex_digit           ;   putchar(digit)
         pop     ax
         loop    @@digit
         ret
+        INCLUDE "hexdigit.inc"
 
 head:   db      'VEC$'
 state:  db      'STATE$'

@@ -14,7 +14,7 @@ const { harness, paths } = require("./common");
 
 function vecCom() {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "vec-")), "VEC.COM");
-  execFileSync("nasm", ["-t", "-f", "bin", path.join(__dirname, "vectors.asm"), "-o", out]);
+  execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "vectors.asm"), "-o", out]);
   return fs.readFileSync(out);
 }
 
