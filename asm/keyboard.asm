@@ -3,8 +3,9 @@
 ; kb_state[i] = 1 while key i is held; kb_hit[i] = 1 once it was pressed,
 ; until plat::key_hit() reads it (a tap shorter than a frame is not lost).
 ; i = scancode & 7Fh, or'ed with 80h when the code followed an E0 prefix
-; (grey arrows, right Ctrl ...).  E1 sequences (Pause: E1 1D 45 E1 9D C5)
-; are swallowed whole, their second E1 too.  The
+; (grey arrows, right Ctrl ...).  An E1 starts the Pause sequence (E1 1D 45
+; E1 9D C5): its bytes are swallowed while they match it, and the first one
+; that does not (a buffer that dropped the rest) is a key like any other.  The
 ; BIOS handler is never chained, so its type-ahead buffer never fills and
 ; never beeps.  Ctrl+Break and Ctrl+C set kb_break; so do int 1Bh (BIOS)
 ; and int 23h (DOS), which simply return.
@@ -29,11 +30,12 @@ PROC    kb_isr NEAR
         push    ds
         mov     ds,[word cs:dgroup_seg] ; ds = DGROUP
         in      al,60h                  ; al = scancode byte
-        cmp     [byte kb_skip],0        ; inside a Pause sequence (its
-        jne     short @@skip            ;   second E1 included)? drop it
-        cmp     al,0E0h                 ; if (al == 0xE0) prefix = 0x80
+        movzx   bx,[byte kb_skip]       ; bx = place in the Pause sequence
+        test    bx,bx                   ; inside one (0: no)?
+        jnz     short @@pause
+@@key:  cmp     al,0E0h                 ; if (al == 0xE0) prefix = 0x80
         je      short @@e0
-        cmp     al,0E1h                 ; if (al == 0xE1) skip = 5 bytes
+        cmp     al,0E1h                 ; if (al == 0xE1) a Pause begins
         je      short @@e1
         movzx   bx,al                   ; bx = code & 0x7F
         and     bl,7Fh
@@ -54,9 +56,16 @@ PROC    kb_isr NEAR
         jmp     short @@eoi
 @@e0:   mov     [byte kb_prefix],80h    ; next code is an E0 key
         jmp     short @@eoi
-@@e1:   mov     [byte kb_skip],5        ; E1 1D 45 E1 9D C5: drop the rest
+@@e1:   mov     [byte kb_skip],1        ; skip = 1: pause_seq[1] comes next
         jmp     short @@eoi
-@@skip: dec     [byte kb_skip]          ; --skip
+@@pause:
+        mov     [byte kb_skip],0        ; skip = 0 unless al goes on with it
+        cmp     al,[byte cs:pause_seq+bx] ; if (al != pause_seq[skip])
+        jne     short @@key             ;   it is a key: handle it so
+        inc     bx                      ; ++skip
+        cmp     bx,PAUSE_LEN            ; if (skip == 6) the sequence is whole
+        je      short @@eoi
+        mov     [byte kb_skip],bl       ; kb_skip = skip: drop this byte
 @@eoi:  mov     al,20h                  ; non-specific EOI to the master PIC
         out     20h,al
         pop     ds                      ; registers back
@@ -64,6 +73,9 @@ PROC    kb_isr NEAR
         pop     ax
         iret                            ; return from the interrupt
 ENDP    kb_isr
+
+pause_seq db    0E1h, 1Dh, 45h, 0E1h, 9Dh, 0C5h ; what the Pause key sends
+PAUSE_LEN EQU   6                       ; its length
 
 ; int 1Bh (BIOS Ctrl-Break) and int 23h (DOS Ctrl-C): note it, carry on;
 ; plat::begin hooks both from the start, asm_input_install again with int 9
@@ -149,6 +161,6 @@ kb_state  db    256 dup (?)             ; held keys, see keys.h
 kb_hit    db    256 dup (?)             ; pressed since last asked
 kb_break  db    ?                       ; Ctrl-Break / Ctrl-C seen
 kb_prefix db    ?                       ; 80h after an E0 byte
-kb_skip   db    ?                       ; bytes left of an E1 sequence
+kb_skip   db    ?                       ; Pause bytes matched so far (0: none)
 
         END
