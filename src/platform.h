@@ -27,18 +27,29 @@ enum : i32 {
     ERR_CRITICAL = -83, // failed by the int 24h handler: no disk, write-protected ...
     ERR_DEVICE = -200,  // a character device (CON, NUL ...), not a file
     ERR_IS_DIR = -201,
+    ERR_WILDCARD = -202,  // '*' or '?' in a name
+    ERR_DOTS = -203,      // DOS: more than one '.' in a name
+    ERR_END_DOT = -204,   // DOS: a name ending in '.'
+    ERR_LONG_NAME = -205, // longer than MAX_NAME
+    ERR_CLOSE = -206,     // the close of a file written failed
+    ERR_NO_TEMP = -207,   // RCTMP00.$$$ .. RCTMP99.$$$ all exist
+    ERR_DIR_FULL = -208,  // a new file cannot be made in the directory
+    ERR_READ_ONLY = -209, // the target has the read-only attribute
+    ERR_RENAME = -210,    // the rename of the new file into place failed
+    ERR_OLD_LEFT = -211,  // the new file is in place, the old one could not be deleted
 };
-enum : int { KIND_NONE, KIND_FILE, KIND_DIR, KIND_DEVICE };
-i32 file_open(const char *name);                    // read only; a device or directory is refused
-i32 file_create(const char *name);                  // truncate or create
-i32 file_create_new(const char *name);              // create; ERR_EXISTS if it exists
-i32 file_read(i32 h, void *buf, u16 n);             // bytes read (0 = end)
-i32 file_write(i32 h, const void *buf, u16 n);      // bytes written (fewer: disk full), or an error
-i32 file_close(i32 h);                              // 0, or the error that the close reported
-i32 file_delete(const char *name);                  // 0 or an error
-i32 file_replace(const char *from, const char *to); // rename from over to (to deleted first)
-int file_kind(const char *name);                    // KIND_*
-bool devices_writable();                            // host: /dev/full etc. may be written directly
+enum : int { KIND_NONE, KIND_FILE, KIND_DIR, KIND_DEVICE, KIND_READ_ONLY };
+i32 file_open(const char *name);                   // read only; a device or directory is refused
+i32 file_create(const char *name);                 // truncate or create
+i32 file_create_new(const char *name);             // create; ERR_EXISTS if it exists, ERR_DIR_FULL
+i32 file_read(i32 h, void *buf, u16 n);            // bytes read (0 = end)
+i32 file_write(i32 h, const void *buf, u16 n);     // bytes written (fewer: disk full), or an error
+i32 file_close(i32 h);                             // 0, or the error that the close reported
+i32 file_delete(const char *name);                 // 0 or an error
+i32 file_rename(const char *from, const char *to); // 0 or an error; `to` must not exist
+int file_kind(const char *name);                   // KIND_* (KIND_READ_ONLY: a file not to be replaced)
+bool devices_writable();                           // host: /dev/full etc. may be written directly
+bool short_names();                                // DOS: one '.' at most in a name, not at its end
 
 // ---- memory outside DGROUP ------------------------------------------------
 bool far_alloc(u32 bytes, Far *out); // bytes <= 65536

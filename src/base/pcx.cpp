@@ -206,5 +206,5 @@ const char *PcxWriter::finish(const u8 *rgb)
 {
     out_.put(PALETTE_MARK);
     for (u16 i = 0; i < PALETTE_BYTES; ++i) out_.put(rgb[i]);
-    return out_.close() ? nullptr : file_error_text(out_.error());
+    return out_.close() ? nullptr : out_.error_text();
 }

@@ -245,10 +245,15 @@ i32 file_create(const char *name)
     return dos(r) ? r.ax : failed(r.ax);
 }
 
+// Create-new fails "file not found" (DOSBox) or "access denied" (MS-DOS)
+// for a name that does not exist in a directory that does only when the
+// directory has no free entry; a missing directory is "path not found".
 i32 file_create_new(const char *name)
 {
     Regs r{0x5B00, 0, 0, near_off(name)};
-    return dos(r) ? r.ax : failed(r.ax);
+    if (dos(r)) return r.ax;
+    i32 e = failed(r.ax);
+    return e == ERR_NOT_FOUND || e == ERR_DENIED ? ERR_DIR_FULL : e;
 }
 
 i32 file_read(i32 h, void *buf, u16 n)
@@ -275,12 +280,9 @@ i32 file_delete(const char *name)
     return dos(r) ? 0 : failed(r.ax);
 }
 
-// DOS cannot rename over a file: delete the target, then int 21h/56h
-// (DS:DX old name, ES:DI new name; ES = DGROUP here too).
-i32 file_replace(const char *from, const char *to)
+// int 21h/56h (DS:DX old name, ES:DI new name; ES = DGROUP here too).
+i32 file_rename(const char *from, const char *to)
 {
-    i32 d = file_delete(to);
-    if (d < 0 && d != ERR_NOT_FOUND) return d;
     u16 ax = 0x5600;
     bool cf;
     __asm__ volatile("pushw %%es\n\tpushw %%ds\n\tpopw %%es\n\tint $0x21\n\tpopw %%es"
@@ -295,14 +297,18 @@ int file_kind(const char *name)
     Regs r{0x4300, 0, 0, near_off(name)}; // attributes -> cx
     if (!dos(r)) return KIND_NONE;
     if (r.cx & 0x10) return KIND_DIR;
+    u16 attr = r.cx;
     Regs o{0x3D00, 0, 0, near_off(name)};
-    if (!dos(o)) return KIND_FILE;
-    bool dev = is_device(o.ax);
-    file_close(o.ax);
-    return dev ? KIND_DEVICE : KIND_FILE;
+    if (dos(o)) {
+        bool dev = is_device(o.ax);
+        file_close(o.ax);
+        if (dev) return KIND_DEVICE;
+    }
+    return attr & 0x01 ? KIND_READ_ONLY : KIND_FILE;
 }
 
 bool devices_writable() { return false; }
+bool short_names() { return true; }
 
 // ---- memory -----------------------------------------------------------------
 bool far_alloc(u32 bytes, Far *out)

@@ -78,8 +78,8 @@ int batch(Engine *e, const Options &o)
     Text t;
     const char *why = o.shot ? save_screen_pcx(e, o.shot) : nullptr;
     if (why) quit(t.str("RAYCASTR: ").str(o.shot).str(": ").str(why), EXIT_WRITE);
-    if (o.view && !write_view_text(e, o.view))
-        quit(t.str("RAYCASTR: ").str(o.view).str(": cannot be written"), EXIT_WRITE);
+    if (!why && o.view) why = write_view_text(e, o.view);
+    if (why) quit(t.str("RAYCASTR: ").str(o.view).str(": ").str(why), EXIT_WRITE);
     plat::video_close();
     return 0;
 }
@@ -213,9 +213,8 @@ struct Session {
     {
         Text t;
         if (o.record && !recorder.close())
-            quit(t.str("RAYCASTR: ").str(o.record).str(": ").str(file_error_text(recorder.error())), EXIT_WRITE);
-        if (o.log && !log.close())
-            quit(t.str("RAYCASTR: ").str(o.log).str(": ").str(file_error_text(log.error())), EXIT_WRITE);
+            quit(t.str("RAYCASTR: ").str(o.record).str(": ").str(recorder.error_text()), EXIT_WRITE);
+        if (o.log && !log.close()) quit(t.str("RAYCASTR: ").str(o.log).str(": ").str(log.error_text()), EXIT_WRITE);
     }
 };
 

@@ -27,7 +27,7 @@ public:
     i32 create(const char *name, const Pov &start, i32 height_scale); // 0 or DOS error
     void put(const FrameInput &in);
     bool close() { return out_.close(); }
-    i32 error() const { return out_.error(); }
+    const char *error_text() const { return out_.error_text(); }
 
 private:
     void put32(u32 v);

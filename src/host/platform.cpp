@@ -97,7 +97,7 @@ i32 file_close(i32 h)
     return closed != 0 ? error_of(errno) : bad ? ERR_WRITE : 0;
 }
 i32 file_delete(const char *name) { return remove(name) == 0 ? 0 : error_of(errno); }
-i32 file_replace(const char *from, const char *to) { return rename(from, to) == 0 ? 0 : error_of(errno); }
+i32 file_rename(const char *from, const char *to) { return rename(from, to) == 0 ? 0 : error_of(errno); }
 int file_kind(const char *name)
 {
     struct stat st;
@@ -105,6 +105,7 @@ int file_kind(const char *name)
     return S_ISREG(st.st_mode) ? KIND_FILE : S_ISDIR(st.st_mode) ? KIND_DIR : KIND_DEVICE;
 }
 bool devices_writable() { return true; }
+bool short_names() { return false; }
 
 // The blocks far_alloc gave out and far_free has not taken back.  DOS frees
 // whatever a program still holds when it exits (/RESERVE's blocks are held

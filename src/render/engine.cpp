@@ -264,10 +264,10 @@ const char *save_screen_pcx(Engine *e, const char *name)
 
 static void degrees(Text &t, i32 angle) { t.fixed((i64)angle * 100 / DEG, 2); }
 
-bool write_view_text(const Engine *e, const char *name)
+const char *write_view_text(const Engine *e, const char *name)
 {
     Writer w;
-    if (w.create(name) < 0) return false;
+    if (w.create(name) < 0) return w.error_text();
     Text t;
     auto put = [&w](const Text &line) {
         for (usize i = 0; i < line.size(); ++i) w.put((u8)line.c_str()[i]);
@@ -283,5 +283,5 @@ bool write_view_text(const Engine *e, const char *name)
         t.chr(' ').num(c.style).chr(' ').num(c.texcol).chr(' ').num(c.distance);
         put(t.nl());
     }
-    return w.close();
+    return w.close() ? nullptr : w.error_text();
 }

@@ -62,5 +62,5 @@ void present_frame(Engine *e);  // ScreenBuffer + face onto the screen
 void present_screen(Engine *e); // layout, then present_frame
 
 // Output of the batch switches.
-const char *save_screen_pcx(Engine *e, const char *name); // the 320x200 screen
-bool write_view_text(const Engine *e, const char *name);  // /VIEW format
+const char *save_screen_pcx(Engine *e, const char *name);       // the 320x200 screen
+const char *write_view_text(const Engine *e, const char *name); // /VIEW format; nullptr or why not
