@@ -44,7 +44,7 @@ static bool pov(const char *s, Options *o)
 
 static bool file_arg(const char *s, const char **out)
 {
-    if (!*s || str_len(s) > 64 || *out) return false; // a second /SHOT: etc. is refused too
+    if (!*s || *out) return false; // a second /SHOT: etc. is refused too
     *out = s;
     return true;
 }
@@ -147,11 +147,12 @@ bool parse_options(int argc, const char **argv, Options *o, Text *err)
         }
     }
     // A DOS device as any file: reading CON waits for the console, writing
-    // a PCX to CON or PRN sprays it over the screen or the printer.
+    // a PCX to CON or PRN sprays it over the screen or the printer.  A
+    // wildcard would create a file literally named *.PCX.
     const char *const files[] = {o->scene, o->shot, o->view, o->record, o->play, o->log};
     for (const char *f : files)
-        if (f && is_device_name(f)) {
-            err->str("RAYCASTR: ").str(f).str(": ").str(file_error_text(plat::ERR_DEVICE));
+        if (i32 bad = f ? file_name_error(f) : 0) {
+            err->str("RAYCASTR: ").str(f).str(": ").str(file_error_text(bad));
             return false;
         }
     if (o->help) return true;

@@ -18,8 +18,8 @@ const CASES = [
   { arg: "/POV:5000,96,0", why: /bad value in/ },
   { arg: "/FRAMES:12q", why: /bad value in/ },
   { arg: "/POV:10,10,0", names: "/POV", why: /is inside a wall$/ },
-  { arg: LONG, why: /unexpected argument/ },
-  { arg: `/SHOT:${"Y".repeat(70)}.PCX`, why: /bad value in/ },
+  { arg: LONG, why: /: file name longer than 64 characters$/ },
+  { arg: `/SHOT:${"Y".repeat(70)}.PCX`, names: `${"Y".repeat(70)}.PCX`, why: /: file name longer than 64 characters$/ },
 ];
 
 test("badargs", async (t) => {
