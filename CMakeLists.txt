@@ -46,7 +46,7 @@ add_subdirectory(tools/accuracy)
 include(cmake/dos.cmake)
 # Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
-    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
+    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/dos/fault.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS
@@ -75,7 +75,7 @@ endif()
 # BLITTEST.EXE, as the seed shipped: block-move rates into system and video
 # memory (docs/performance.md).
 dos_executable(NAME BLITTEST.EXE
-    SOURCES tools/blittest/blittest.cpp src/dos/platform.cpp src/base/text.cpp src/base/rtlib.cpp
+    SOURCES tools/blittest/blittest.cpp src/dos/platform.cpp src/dos/fault.cpp src/base/text.cpp src/base/rtlib.cpp
     NOBUILTIN src/dos/rt.cpp
     ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/blittest.asm)
 include(cmake/dist.cmake)              # `dist`: build/RAYCASTR.ZIP

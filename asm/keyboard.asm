@@ -14,7 +14,7 @@
         P386
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
-        PUBLIC  kb_state, kb_hit, kb_break
+        PUBLIC  kb_state, kb_hit, kb_break, kb_isr
         PUBLIC  asm_input_install, asm_input_restore, asm_break_isr
 
 CTRL      EQU   1Dh                     ; left Ctrl; right Ctrl = E0 1D

@@ -5,6 +5,7 @@
 ; (clang -m16) calls with `calll` and the routines return with a 32-bit RET
 ; (tasm.inc: PROC); they keep EBX ESI EDI EBP DS ES FS GS; DF clear.
         INCLUDE "tasm.inc"
+        INCLUDE "layout.inc"            ; FAULT_CODE_LEN
         IDEAL
         P386
 
@@ -12,7 +13,8 @@
         EXTRN   __bss_start:BYTE, __bss_end:BYTE ; raycastr.ld: the .bss bounds
         EXTRN   __stack_top:BYTE, __prog_paras:ABS ; the stack's top, PSP..stack paragraphs
         EXTRN   cpu_fault:PROC                  ; platform.cpp: [[noreturn]] (vector, cs, ip)
-        PUBLIC  _start, asm_exit, asm_crit_isr, asm_divide_isr, asm_opcode_isr
+        EXTRN   fault_action:PROC               ; fault.cpp: bool (vector, in_service, code)
+        PUBLIC  _start, asm_exit, asm_crit_isr, asm_fault_install, asm_fault_restore
         PUBLIC  dgroup_seg, psp_seg, asm_crit_code
 
         CODESEG STARTUP
@@ -100,41 +102,235 @@ PROC    asm_crit_isr NEAR
         iret
 ENDP    asm_crit_isr
 
-; int 0 (divide error) and int 6 (invalid opcode), hooked by plat::begin.
-; The CPU pushed FLAGS, CS and the IP of the faulting instruction itself, so
-; an iret would run it again, for ever.  These never return: the frame is
-; dropped, a fresh DGROUP stack taken and cpu_fault called, which gives
-; every vector, text mode and the keyboard back, says where and exits.
-PROC    asm_divide_isr NEAR
-        mov     al,0                    ; vector = 0
-        jmp     short fault             ; fault(vector)
+; ---- CPU faults: int 0, 1, 3, 5, 6, 7, 0Ch, 0Dh (asm_fault_install) -------
+; In real mode these vectors are shared: int 5 is also the BIOS Print
+; Screen (int 9 calls it), int 0Ch and 0Dh are also IRQ 4 and 5.  Each
+; entry pushes its vector and goes to dispatch, which gathers what tells
+; them apart (the master PIC's in-service register, the 16 bytes at the
+; CS:IP the CPU pushed) and asks fault_action (src/dos/fault.cpp, a pure
+; function the host unit tests run) on a stack of its own: chain to the
+; handler found, or leave through cpu_fault.  A fault pushes the IP of the
+; faulting instruction itself, so an iret would run it again, for ever.
+STRUC FaultFrame                        ; the stack as dispatch sees it
+.es             dw ?                    ; the interrupted code's es, ds
+.ds             dw ?
+.regs           dd 8 dup (?)            ; its pushad
+.vector         dw ?                    ; the entry's vector number
+.ip             dw ?                    ; what the CPU pushed: ip, cs, flags
+.cs             dw ?
+.flags          dw ?
+ENDS FaultFrame
+
+PROC    asm_divide_isr NEAR             ; int 0: divide error
+        push    0                       ; vector 0
+        jmp     short dispatch
 ENDP    asm_divide_isr
-
-PROC    asm_opcode_isr NEAR
-        mov     al,6                    ; vector = 6
-        jmp     short fault             ; fault(vector)
+PROC    asm_step_isr NEAR               ; int 1: single step (TF)
+        push    1                       ; vector 1
+        jmp     short dispatch
+ENDP    asm_step_isr
+PROC    asm_break3_isr NEAR             ; int 3: INT3 breakpoint
+        push    3                       ; vector 3
+        jmp     short dispatch
+ENDP    asm_break3_isr
+PROC    asm_bound_isr NEAR              ; int 5: BOUND, or Print Screen
+        push    5                       ; vector 5
+        jmp     short dispatch
+ENDP    asm_bound_isr
+PROC    asm_opcode_isr NEAR             ; int 6: invalid opcode
+        push    6                       ; vector 6
+        jmp     short dispatch
 ENDP    asm_opcode_isr
+PROC    asm_nofpu_isr NEAR              ; int 7: coprocessor not available
+        push    7                       ; vector 7
+        jmp     short dispatch
+ENDP    asm_nofpu_isr
+PROC    asm_stack_isr NEAR              ; int 0Ch: stack fault, or IRQ 4
+        push    0Ch                     ; vector 0Ch
+        jmp     short dispatch
+ENDP    asm_stack_isr
+PROC    asm_gp_isr NEAR                 ; int 0Dh: segment overrun, or IRQ 5
+        push    0Dh                     ; vector 0Dh
+        jmp     short dispatch
+ENDP    asm_gp_isr
 
-; fault(al = vector): [sp] = the faulting IP, [sp+2] = its CS
+; dispatch: [sp] = vector, then the CPU's ip, cs, flags (IF = 0)
+PROC    dispatch NEAR
+        pushad                          ; keep every register
+        push    ds
+        push    es
+        mov     bp,sp                   ; ss:bp = the FaultFrame
+        mov     [cs:dispatch_esp],esp   ; the interrupted stack, kept
+        mov     [cs:dispatch_ss],ss
+        cld                             ; DF = 0 (the flags come back on iret)
+        mov     es,[word cs:dgroup_seg] ; es:di = fault_code
+        mov     di,fault_code
+        lds     si,[bp+FaultFrame.ip]        ; ds:si = the pushed cs:ip
+        mov     cx,FAULT_CODE_LEN       ; memcpy(fault_code, cs:ip, 16)
+        rep     movsb
+        mov     ds,[word cs:dgroup_seg] ; ds = DGROUP
+        mov     al,0Bh                  ; OCW3: read the in-service register
+        out     20h,al
+        in      al,20h                  ; al = master ISR
+        movzx   ebx,al                  ; ebx = in_service
+        mov     al,0Ah                  ; OCW3: back to the request register
+        out     20h,al
+        movzx   eax,[word bp+FaultFrame.vector] ; eax = vector
+        mov     dx,ds                   ; ss:esp = dispatch_stack's top
+        mov     ss,dx
+        mov     esp,dispatch_top
+        mov     es,dx                   ; es = ds = ss (compiler assumption)
+        push    eax                     ; keep the vector
+        mov     edx,fault_code          ; fault_action(vector, in_service, code)
+        push    edx
+        push    ebx
+        push    eax
+        call    dword fault_action      ; al = 1: a fault, 0: not ours
+        add     esp,12                  ; drop the arguments
+        pop     ecx                     ; ecx = vector
+        mov     ss,[cs:dispatch_ss]     ; back on the interrupted stack
+        mov     esp,[cs:dispatch_esp]
+        mov     bp,sp                   ; ss:bp = the FaultFrame
+        test    al,al                   ; a fault (a C++ bool: al only)?
+        jnz     short @@fault
+        mov     bx,cx                   ; chain_to = fault_old[vector]
+        shl     bx,2                    ;   (4 bytes a vector)
+        mov     eax,[cs:fault_old+bx]
+        mov     [cs:chain_to],eax
+        pop     es                      ; the registers as they were
+        pop     ds
+        popad
+        add     sp,2                    ; drop the vector: the CPU's frame
+        jmp     far [cs:chain_to]       ; the old handler, as if called
+@@fault:
+        movzx   ebx,[word bp+FaultFrame.ip] ; ebx = ip
+        movzx   edx,[word bp+FaultFrame.cs] ; edx = cs
+        jmp     fault                   ; fault(ecx = vector, edx = cs, ebx = ip)
+ENDP    dispatch
+
+; fault(ecx = vector, edx = cs, ebx = ip): never returns.  Every IRQ still
+; in service (a fault inside the int 8 or int 9 handler, or in what they
+; call) was interrupted for good: each gets its specific EOI, master and
+; slave, before interrupts come back, or the PIC would hold the keyboard
+; and the timer off for the next program; a scan code the keyboard
+; controller still holds is read, or it would raise no IRQ 1 again.  Then a fresh DGROUP stack and
+; cpu_fault, which gives every vector, text mode and the keyboard back,
+; says where and exits.
 PROC    fault NEAR
-        pop     bx                      ; bx = ip
-        pop     cx                      ; cx = cs
-        movzx   eax,al                  ; eax = vector
-        movzx   ebx,bx                  ; ebx = ip
-        movzx   ecx,cx                  ; ecx = cs
-        mov     dx,[word cs:dgroup_seg] ; dx = DGROUP
-        mov     ss,dx                   ; ss:esp = top of the DGROUP stack
-        mov     esp,__stack_top         ;   (IF = 0 since the int)
-        mov     ds,dx                   ; ds = es = ss (compiler assumption)
-        mov     es,dx
+        mov     ax,[word cs:dgroup_seg] ; ss:esp = top of the DGROUP stack
+        mov     ss,ax                   ;   (IF = 0 since the int)
+        mov     esp,__stack_top
+        mov     ds,ax                   ; ds = es = ss (compiler assumption)
+        mov     es,ax
+        push    ebx                     ; cpu_fault(vector, cs, ip)'s
+        push    edx                     ;   arguments, pushed now
+        push    ecx
+        in      al,64h                  ; a byte the keyboard controller
+        test    al,1                    ;   holds (int 9 faulted before its
+        jz      short @@eoi             ;   in al,60h) would keep IRQ 1 off
+        in      al,60h                  ;   for good: read it, dropped
+@@eoi:  mov     dx,0A0h                 ; the slave's IRQs first (IRQ 2,
+        call    end_in_service          ;   their cascade, is the master's)
+        mov     dx,20h                  ; then the master's
+        call    end_in_service
         cld                             ; DF = 0 for C++
         xor     ebp,ebp                 ; ebp = 0
         sti                             ; the timer and keyboard run again
-        push    ebx                     ; cpu_fault(vector, cs, ip)
-        push    ecx
-        push    eax
         call    dword cpu_fault         ; never returns
 ENDP    fault
+
+; end_in_service(dx = a PIC's command port, 20h or A0h): a specific EOI
+; (60h + n) for each IRQ n its in-service register holds, then OCW3 0Ah
+; (read the request register) as the BIOS leaves it
+PROC    end_in_service NEAR
+        mov     al,0Bh                  ; OCW3: read the in-service register
+        out     dx,al
+        in      al,dx                   ; cl = in-service bits
+        mov     cl,al
+        mov     ah,60h                  ; ah = specific EOI for IRQ 0 (of 8)
+@@bit:  test    cl,cl                   ; while (bits)
+        jz      short @@done
+        test    cl,1                    ;   if (bit 0) EOI that IRQ
+        jz      short @@next
+        mov     al,ah
+        out     dx,al
+@@next: shr     cl,1                    ;   bits >>= 1, the next IRQ
+        inc     ah
+        jmp     short @@bit
+@@done: mov     al,0Ah                  ; OCW3: read the request register
+        out     dx,al
+        RET
+ENDP    end_in_service
+
+; extern "C" void asm_fault_install(void): every vector of fault_list to its
+; entry, the old handler into fault_old (plat::begin)
+PROC    asm_fault_install
+        USES    ebx, esi, edi, es
+        mov     si,fault_list           ; si = {vector, entry} pairs
+@@next: mov     al,[cs:si]              ; al = vector (FFh: the end)
+        cmp     al,0FFh
+        je      short @@done
+        mov     ah,35h                  ; es:bx = its handler now
+        int     21h
+        movzx   di,al                   ; fault_old[vector] = es:bx
+        shl     di,2
+        mov     [word cs:fault_old+di],bx
+        mov     [word cs:fault_old+di+2],es
+        mov     dx,[cs:si+1]            ; ds:dx = the entry
+        push    ds
+        push    cs
+        pop     ds
+        mov     ah,25h                  ; int 21h/25h: set the vector
+        int     21h
+        pop     ds
+        add     si,3                    ; the next pair
+        jmp     short @@next
+@@done: RET
+ENDP    asm_fault_install
+
+; extern "C" void asm_fault_restore(void): the old handlers back (idempotent)
+PROC    asm_fault_restore
+        USES    esi, edi
+        mov     si,fault_list           ; si = {vector, entry} pairs
+@@next: mov     al,[cs:si]              ; al = vector (FFh: the end)
+        cmp     al,0FFh
+        je      short @@done
+        movzx   di,al                   ; di = 4 * vector
+        shl     di,2
+        cmp     [dword cs:fault_old+di],0 ; never hooked, or given back?
+        je      short @@skip
+        push    ds
+        lds     dx,[cs:fault_old+di]    ; ds:dx = the old handler
+        mov     ah,25h                  ; int 21h/25h: set the vector
+        int     21h
+        pop     ds
+        mov     [dword cs:fault_old+di],0 ; given back once
+@@skip: add     si,3                    ; the next pair
+        jmp     short @@next
+@@done: RET
+ENDP    asm_fault_restore
+
+fault_list      db 00h                  ; {vector, entry}, FFh at the end
+                dw asm_divide_isr
+                db 01h
+                dw asm_step_isr
+                db 03h
+                dw asm_break3_isr
+                db 05h
+                dw asm_bound_isr
+                db 06h
+                dw asm_opcode_isr
+                db 07h
+                dw asm_nofpu_isr
+                db 0Ch
+                dw asm_stack_isr
+                db 0Dh
+                dw asm_gp_isr
+                db 0FFh
+fault_old       dd 0Eh dup (0)          ; the old handler of vectors 0..0Dh
+chain_to        dd 0                    ; the old handler being chained to
+dispatch_esp    dd 0                    ; the interrupted ss:esp in dispatch
+dispatch_ss     dw 0
 
 ; [[noreturn]] void asm_exit(int code)  -- after plat::die closed services
 PROC    asm_exit code:dword
@@ -149,5 +345,10 @@ dgroup_seg dw   0                       ; DGROUP paragraph, for ISRs
 psp_seg dw      0                       ; the program's PSP
 asm_crit_code db 0FFh                   ; the last int 24h's error code (FFh: none)
 msg386  db      'RAYCASTR needs a 386 or better.', 13, 10, '$'
+
+        UDATASEG
+fault_code      db FAULT_CODE_LEN dup (?) ; the bytes at the interrupted cs:ip
+dispatch_stack  db 512 dup (?)          ; fault_action's stack
+dispatch_top:                           ; its top
 
         END

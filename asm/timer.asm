@@ -10,7 +10,7 @@
         P386
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
-        PUBLIC  timer_ticks, asm_timer_install, asm_timer_restore, asm_pit_clock
+        PUBLIC  timer_ticks, asm_timer_install, asm_timer_restore, asm_pit_clock, timer_isr
 
         CODESEG
 ; int 8: count the tick, then run the BIOS handler so its clock stays right.

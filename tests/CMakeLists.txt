@@ -5,6 +5,12 @@ target_compile_definitions(unit_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}
 include(GoogleTest)
 gtest_discover_tests(unit_tests)
 
+# The CPU fault dispatch's decision (src/dos/fault.cpp, pure C++).
+add_executable(fault_tests unit/test_fault.cpp ${CMAKE_SOURCE_DIR}/src/dos/fault.cpp)
+target_include_directories(fault_tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(fault_tests GTest::gtest_main)
+gtest_discover_tests(fault_tests)
+
 # PCX codec and the committed data/ files (read from the source tree).
 add_executable(pcx_tests unit/test_pcx.cpp)
 target_link_libraries(pcx_tests rc_core GTest::gtest_main)
@@ -120,10 +126,10 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_reserve COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/reserve.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/RC320160.EXE ${EMU_DATA})
   set_tests_properties(emu_reserve PROPERTIES TIMEOUT 400 LABELS emu)
-  # A divide error and an invalid opcode planted in copies of RAYCASTR.EXE.
+  # CPU faults planted in copies of RAYCASTR.EXE (frame code, int 8 and int 9).
   add_test(NAME emu_fault COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/fault.js
       ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
-  set_tests_properties(emu_fault PROPERTIES TIMEOUT 120 LABELS emu)
+  set_tests_properties(emu_fault PROPERTIES TIMEOUT 600 LABELS emu)
   add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
       ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
   set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)

@@ -12,8 +12,8 @@ extern u16 psp_seg;                   // the program's PSP
 [[noreturn]] void asm_exit(int code); // int 21h/4Ch
 void asm_crit_isr();                  // int 24h handler: fail the call
 extern volatile u8 asm_crit_code;     // the error code int 24h was given (FFh: none)
-void asm_divide_isr();                // int 0 handler: cpu_fault(0, cs, ip)
-void asm_opcode_isr();                // int 6 handler: cpu_fault(6, cs, ip)
+void asm_fault_install();             // int 0, 1, 3, 5, 6, 7, 0Ch, 0Dh: dispatch (fault.h)
+void asm_fault_restore();             // their old handlers back
 // asm/keyboard.asm, asm/timer.asm: the interrupt handlers
 void asm_break_isr(); // int 1Bh/23h handler: kb_break = 1
 void asm_input_install();

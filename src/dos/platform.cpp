@@ -3,6 +3,7 @@
 #include "platform.h"
 #include "base/exitcode.h"
 #include "dos/asm.h"
+#include "dos/fault.h"
 
 namespace plat {
 namespace {
@@ -150,13 +151,14 @@ u8 break_check(u8 on)
 // with errorlevel 0), and a write-protected or failing disk would ask Abort,
 // Retry, Fail.  So begin() points int 1Bh and 23h at asm_break_isr (it sets
 // kb_break) and int 24h at asm_crit_isr (it fails the DOS call) until end().
-// A divide error or an invalid opcode returns to the faulting instruction
-// through the usual int 0 / int 6 handler, which hangs in mode 13h with int 8
-// and 9 taken: asm_divide_isr and asm_opcode_isr leave through cpu_fault.
+// A CPU fault returns to the faulting instruction through the usual
+// handler, which hangs in mode 13h with int 8 and 9 taken (or, int 5, the
+// BIOS Print Screen returns to the BOUND): asm_fault_install's handlers
+// leave through cpu_fault.
 struct Vec {
     u16 off, seg;
 };
-Vec saved_00, saved_06, saved_1b, saved_23, saved_24;
+Vec saved_1b, saved_23, saved_24;
 
 Vec get_vector(u8 n)
 {
@@ -193,8 +195,7 @@ void give_back()
     // RAYCASTR with errorlevel 0): int 21h/0Bh looks for one whatever BREAK is.
     u16 ax = 0x0B00;
     __asm__ volatile("int $0x21" : "+a"(ax) : : "memory", "cc");
-    set_vector(0x00, saved_00);
-    set_vector(0x06, saved_06);
+    asm_fault_restore();
     set_vector(0x1B, saved_1b);
     set_vector(0x23, saved_23);
     set_vector(0x24, saved_24);
@@ -472,7 +473,7 @@ u16 fpu_double()
 void fpu_restore(u16 control) { __asm__ volatile("fldcw %0" : : "m"(control)); }
 
 // ---- starting and leaving -------------------------------------------------------
-// Int 0 and 6 (asm_divide_isr, asm_opcode_isr), 1Bh, 23h and 24h taken
+// The CPU fault vectors (asm_fault_install), 1Bh, 23h and 24h taken
 // (asm_break_isr, asm_crit_isr); DOS's BREAK check off, so
 // a Ctrl-C is not looked for in the middle of a file read (break_requested
 // sees it afterwards); the BIOS Ctrl-Break flag cleared, so that only a new
@@ -480,14 +481,11 @@ void fpu_restore(u16 control) { __asm__ volatile("fldcw %0" : : "m"(control)); }
 void begin()
 {
     if (begun) return;
-    saved_00 = get_vector(0x00);
-    saved_06 = get_vector(0x06);
     saved_1b = get_vector(0x1B);
     saved_23 = get_vector(0x23);
     saved_24 = get_vector(0x24);
     u16 cs = code_seg();
-    set_vector(0x00, Vec{(u16)(uptr)&asm_divide_isr, cs});
-    set_vector(0x06, Vec{(u16)(uptr)&asm_opcode_isr, cs});
+    asm_fault_install();
     set_vector(0x1B, Vec{(u16)(uptr)&asm_break_isr, cs});
     set_vector(0x23, Vec{(u16)(uptr)&asm_break_isr, cs});
     set_vector(0x24, Vec{(u16)(uptr)&asm_crit_isr, cs});
@@ -523,17 +521,18 @@ void die(const char *msg, int code)
 
 } // namespace plat
 
-// asm_divide_isr / asm_opcode_isr (asm/start.asm), on a fresh stack: the way
-// out of a CPU exception, "RAYCASTR: CPU fault: divide error at 1234:5678"
-// (the faulting instruction's address), through die like any error.  Files
-// being written stay as they were; a temporary of theirs may be left.
+// asm/start.asm's fault, on a fresh stack with the interrupted IRQs ended:
+// the way out of a CPU exception, "RAYCASTR: CPU fault: divide error at
+// 1234:5678" (the CS:IP the CPU pushed: the faulting instruction, or for
+// int 1 and 3 the one after), through die like any error.  Files being
+// written stay as they were; a temporary of theirs may be left.
 extern "C" [[noreturn]] void cpu_fault(u32 vector, u32 cs, u32 ip)
 {
-    char msg[64];
-    const char *what =
-        vector == 0 ? "RAYCASTR: CPU fault: divide error at " : "RAYCASTR: CPU fault: invalid opcode at ";
+    char msg[96];
     usize n = 0;
-    while (what[n]) msg[n] = what[n], ++n;
+    for (const char *p = "RAYCASTR: CPU fault: "; *p; ++p) msg[n++] = *p;
+    for (const char *p = fault_name(vector); *p; ++p) msg[n++] = *p;
+    for (const char *p = " at "; *p; ++p) msg[n++] = *p;
     auto hex4 = [&](u32 v) {
         for (int shift = 12; shift >= 0; shift -= 4) msg[n++] = "0123456789ABCDEF"[(v >> shift) & 15];
     };

@@ -1,6 +1,7 @@
 // routines.cpp (DOS) -- the 386 assembly set of routines.h.
 #include "render/routines.h"
 #include "dos/asm.h"
+#include "dos/fault.h"
 #include "dos/scale.h"
 #include "platform.h"
 #include "render/present.h"

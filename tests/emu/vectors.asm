@@ -1,6 +1,7 @@
 ; vectors.asm -- VEC.COM for tests/emu/vectors.js: prints the int 08h, 09h,
-; 1Bh and 23h vectors as "VEC seg:off seg:off seg:off seg:off" and the int
-; 00h, 06h and 24h vectors as "FVEC seg:off seg:off seg:off", so the
+; 1Bh and 23h vectors as "VEC seg:off seg:off seg:off seg:off" and the CPU
+; fault vectors (00h, 01h, 03h, 05h, 06h, 07h, 0Ch, 0Dh) and 24h as "FVEC"
+; and nine seg:off, so the
 ; test can compare them before and after RAYCASTR; then the machine state a
 ; program must give back as "STATE ffff kkkk bbbb 00mm llll": the BIOS shift
 ; flags 40:17-18h, 40:96h, the bytes waiting in the BIOS key buffer
@@ -14,7 +15,7 @@
         call    vecs                    ; "VEC" and int 8, 9, 1Bh, 23h
         mov     dx,fhead
         mov     si,flist
-        call    vecs                    ; "FVEC" and int 0, 6, 24h
+        call    vecs                    ; "FVEC" and the fault vectors, 24h
         mov     dx,state
         mov     ah,9
         int     21h                     ; print "STATE"
@@ -119,4 +120,4 @@ state:  db      'STATE$'
 crlf:   db      13,10,'$'
 fhead:  db      'FVEC$'
 list:   db      08h,09h,1Bh,23h,0FFh
-flist:  db      00h,06h,24h,0FFh
+flist:  db      00h,01h,03h,05h,06h,07h,0Ch,0Dh,24h,0FFh

@@ -9,6 +9,7 @@
 //                            the same numbers as static_asserts, which
 //                            src/dos/routines.cpp compiles with clang -m16:
 //                            the DOS layout must equal the host's.
+#include "dos/fault.h"
 #include "render/cast.h"
 #include "render/draw.h"
 #include "render/map.h"
@@ -179,6 +180,9 @@ int main(int argc, char **argv)
         FIELD(s, WallMaps, xwall, "xwall[row * 64 + k]");
         FIELD(s, WallMaps, ywall, "ywall[k * 64 + column]");
     }
+    line("; dos/fault.h");
+    constant("FAULT_CODE_LEN", FAULT_CODE_LEN, "bytes at a fault's cs:ip given to fault_action");
+    line("");
     line("; variants/variants.h");
     constant("FINE_ANGLES", FINE_ANGLES, "fine's angle units a turn (1/16 degree)");
     constant("FINE_Q", FINE_Q, "a quadrant of them");
