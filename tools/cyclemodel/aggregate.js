@@ -124,6 +124,17 @@ class Aggregator {
     this.routines = new Map();
     this.forms = new Map();
     this.total = z();
+    this.frameList = [];   // per whole frame: {clocks: {machine}, present: {machine}, instructions}
+    this.frame = { clocks: z(), present: z(), instructions: 0 };
+  }
+  // Closes the frame that ends at a render_frame mark (or at the window's
+  // end): its clocks per machine, all of it and its present stage.
+  closeFrame(index = this.marks - 1) {
+    if (this.frame.instructions === 0) return;
+    this.frame.index = index;
+    this.frameList.push(this.frame);
+    const z = () => Object.fromEntries(this.machines.map(([n]) => [n, 0]));
+    this.frame = { clocks: z(), present: z(), instructions: 0 };
   }
   routineOf(ins) {
     if (ins.cs === this.progCS) return routineAt(this.map, ins.ip);
@@ -139,7 +150,20 @@ class Aggregator {
     this.track(ins);
     this.prev = ins;
   }
-  finish() { if (this.prev) this.charge(this.prev, null); this.prev = null; }
+  // Ends a sampled frame at `next` (the next frame's first instruction, not
+  // traced further): the frames between are not seen, so nothing carries over.
+  endFrame(next, index) {
+    this.charge(this.prev, next);
+    this.prev = null;
+    this.closeFrame(index);
+    this.stageStack = [];
+    this.irqStack = [];
+  }
+  finish() {
+    if (this.prev) this.charge(this.prev, null);
+    this.prev = null;
+    this.closeFrame();
+  }
   // Update stage and interrupt extents for the instruction about to run.
   track(ins) {
     const p = this.prev;
@@ -154,7 +178,10 @@ class Aggregator {
       if (root && !(this.stageStack.length && this.stageStack[this.stageStack.length - 1].esp === ins.regs.esp))
         this.stageStack.push({ stage: root, esp: ins.regs.esp });
     }
-    if (ins.cs === this.progCS && ins.ip === this.markAddr) this.marks++;
+    if (ins.cs === this.progCS && ins.ip === this.markAddr) {
+      this.closeFrame();
+      this.marks++;
+    }
     ins.stage = this.irqStack.length ? "other" : (this.stageStack.length ? this.stageStack[this.stageStack.length - 1].stage : "other");
     let r = this.routineCache.get(ins.st);
     if (r === undefined) this.routineCache.set(ins.st, (r = this.routineOf(ins)));
@@ -162,6 +189,7 @@ class Aggregator {
   }
   charge(ins, next) {
     this.instructions++;
+    this.frame.instructions++;
     const st = this.stages[ins.stage];
     st.instructions++;
     let r = this.routines.get(ins.routine);
@@ -173,6 +201,8 @@ class Aggregator {
       first = first || c;
       st[name] += c.clocks;
       this.total[name] += c.clocks;
+      this.frame.clocks[name] += c.clocks;
+      if (ins.stage === "present") this.frame.present[name] += c.clocks;
       r.clocks[name] = (r.clocks[name] || 0) + c.clocks;
       if (name === this.machines[0][0]) {
         const key = ins.st ? (ins.st.formKey ??= formKey(ins, c.form)) : formKey(ins, c.form);
@@ -226,6 +256,7 @@ Aggregator.prototype.add = function (o) {
     t.clocks += f.clocks;
   }
   this.marks += o.marks;
+  this.frameList.push(...o.frameList);
   return this;
 };
 

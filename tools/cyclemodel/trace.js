@@ -22,6 +22,7 @@ const { driveFiles } = require("../harness/lib/files");
 const { Aggregator, parseLine } = require("./aggregate");
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const LOGL = "LOGL FFFFFFF";   // the debugger's log of the next 268,435,455 instructions
 const LIVE = new Set();   // tmux sockets of traces still running, for killAll
 
 // Ends every trace this process started (its own tmux servers only).
@@ -32,9 +33,12 @@ function haveDosboxDebug() {
 }
 
 // opts: exe, data, args ("/BENCH" or "/BENCH /C"), map (readMap), mode
-// "startup" (entry to the first frame) or "frames" (skip frames, then
-// `frames` whole frames), onProgress(lines).  Resolves to the Aggregator.
-async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeoutMs = 1800000, onProgress }) {
+// "startup" (entry to the first frame), "frames" (skip frames, then
+// `frames` whole frames) or "sample" (`frames` whole frames: the skip-th,
+// then every `every`-th after it, the frames between run untraced),
+// onProgress(lines).  Resolves to the Aggregator; agg.frameList holds each
+// whole frame traced (its `index`: render_frame calls before it).
+async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, every = 1, timeoutMs = 1800000, onProgress }) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "cyclemodel-"));
   const sock = `cyclemodel-${process.pid}-${path.basename(dir)}`;
   const tmux = (...a) => execFileSync("tmux", ["-L", sock, ...a], { encoding: "utf8" });
@@ -64,13 +68,24 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
     const seg = progCS.toString(16).toUpperCase().padStart(4, "0");
     const keys = (...k) => tmux("send-keys", "-t", "t", ...k);
     const line = (text) => { keys("-l", text); keys("Enter"); };
-    const reading = read(path.join(dir, "LOGCPU.TXT"), agg, { mode, frames, onProgress }, timeoutMs);
-    line(`BP ${seg}:${agg.markAddr.toString(16).toUpperCase()}`);
+    // A new log once the debugger has stopped where the last one ran out.
+    const resume = async () => {
+      for (const t0 = Date.now(); tmux("capture-pane", "-p", "-t", "t").includes("(Running)"); await sleep(100))
+        if (Date.now() - t0 > 60000) throw new Error("dosbox-debug did not stop when its log ran out");
+      line(LOGL);
+    };
+    const bp = `BP ${seg}:${agg.markAddr.toString(16).toUpperCase()}`;
+    if (mode === "sample") {
+      await sample({ fifo: path.join(dir, "LOGCPU.TXT"), agg, tmux, keys, line, bp, skip, frames, every, timeoutMs });
+      return agg;
+    }
+    const reading = read(path.join(dir, "LOGCPU.TXT"), agg, { mode, frames, onProgress, resume }, timeoutMs);
+    line(bp);
     if (mode === "frames") {
       for (let i = 0; i <= skip; i++) await nextFrame(tmux, keys, i > 0);
       line("BPDEL *");
     }
-    line("LOGL FFFFFFF");
+    line(LOGL);
     await reading;
     return agg;
   } finally {
@@ -87,7 +102,22 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
 // depending on the build's cycles a frame (two builds' windows were frames
 // apart); one instruction stepped first (F11) makes every F5 stop at the
 // very next frame.
-async function nextFrame(tmux, keys, atBreakpoint) {
+// One step (F11) off render_frame's first instruction, where the debugger
+// stands: a breakpoint the debugger last stopped at is passed once without
+// stopping the next time it is met ("ignore once"), and a breakpoint set
+// anew after BPDEL can be that same object, so the step clears it before the
+// breakpoint is deleted.  The step runs render_frame's `push ebp`, which
+// the sampled frame's log therefore does not hold (a few clocks a frame).
+async function stepOff(tmux, keys, atBp) {
+  for (let i = 0; i < 3; i++) {
+    keys("F11");
+    for (const t0 = Date.now(); Date.now() - t0 < 5000; await sleep(20))
+      if (!atBp.test(tmux("capture-pane", "-p", "-t", "t"))) return;
+  }
+  throw new Error("dosbox-debug did not step off render_frame");
+}
+
+async function nextFrame(tmux, keys, atBreakpoint, at) {
   const cycles = (screen) => (screen.match(/ESP=[0-9A-F]{8} +(\d+)/) || [])[1];
   const before = cycles(tmux("capture-pane", "-p", "-t", "t"));
   if (atBreakpoint) keys("F11");
@@ -95,19 +125,99 @@ async function nextFrame(tmux, keys, atBreakpoint) {
   for (const t0 = Date.now(); Date.now() - t0 < 60000; await sleep(10)) {
     const screen = tmux("capture-pane", "-p", "-t", "t");
     const now = cycles(screen);
-    if (now && Number(now) - Number(before || 0) > 1000 && !screen.includes("(Running)")) return; // not F11's step
+    if (now && Number(now) - Number(before || 0) > 1000 && !screen.includes("(Running)") && (!at || at.test(screen))) return; // not F11's step
   }
   throw new Error("dosbox-debug did not stop at the breakpoint within a minute");
 }
 
+const until = async (what, ok, ms = 60000) => {
+  for (const t0 = Date.now(); !ok(); await sleep(50)) if (Date.now() - t0 > ms) throw new Error(`dosbox-debug: ${what} within ${ms / 1000} s`);
+};
+
+// One log of at most `count` instructions (LOGL takes hex) into the pipe:
+// each line to onLine until the debugger closes it when the count runs out.
+// The line it stops at is logged but not run, so it comes again first in the
+// next log: `skipFirst` drops it.
+async function logSession({ fifo, line, count, skipFirst, onLine, timeoutMs }) {
+  const stream = fs.createReadStream(fifo, { highWaterMark: 1 << 20 });
+  const rl = readline.createInterface({ input: stream, crlfDelay: Infinity });
+  const timer = setTimeout(() => stream.destroy(new Error(`a log of ${count} instructions took over ${timeoutMs / 1000} s`)), timeoutMs);
+  line(`LOGL ${count.toString(16).toUpperCase()}`);
+  let first = true, last = null, n = 0;
+  try {
+    for await (const text of rl) {
+      if (first && skipFirst !== null && text === skipFirst) { first = false; continue; }
+      first = false;
+      last = text;
+      n++;
+      onLine(text);
+    }
+  } finally { clearTimeout(timer); rl.close(); stream.destroy(); }
+  if (n === 0) throw new Error(`a log of ${count} instructions came back empty`);
+  return last;
+}
+
+// Mode "sample": frames skip, skip + every, ... (`frames` of them), each
+// logged whole from its render_frame to the next.  The debugger's log only
+// ends when its count runs out, so each frame gets a log a little longer
+// than the last frame traced (and another if that was not enough); the
+// debugger then stops where the count ran out, and the breakpoint at
+// render_frame, passed as many times as frames remain to the next sampled
+// one, brings it there with the log off (those frames run at the
+// emulator's speed).  The frame marks are counted in the log itself, so a
+// frame is never skipped or traced twice; a short log fails loudly.
+async function sample({ fifo, agg, tmux, keys, line, bp, skip, frames, every, timeoutMs }) {
+  const markPrefix = `${agg.progCS.toString(16).toUpperCase().padStart(4, "0")}:${agg.markAddr.toString(16).toUpperCase().padStart(8, "0")}`;
+  const stopped = () => !tmux("capture-pane", "-p", "-t", "t").includes("(Running)");
+  // The register overview at the breakpoint (a stale screen shows another EIP).
+  const atBp = new RegExp(`CS=${markPrefix.slice(0, 4)} +EIP=${markPrefix.slice(5)}`);
+  let at = -1, atMark = false, lastLine = null, count = 0x10000;
+  line(bp);
+  for (let k = 0; k < frames; k++) {
+    const target = skip + k * every;
+    if (target < at || (target === at && !atMark)) throw new Error(`frame ${target} passed (at ${at})`);
+    for (let i = 0, n = target - at; i < n; i++) await nextFrame(tmux, keys, atMark || i > 0, atBp);
+    at = target;
+    lastLine = null;
+    await stepOff(tmux, keys, atBp);
+    line("BPDEL *");
+    // Log until this frame's end: the next render_frame in the log.
+    let inFrame = true, marks = 1, size = 0;
+    while (inFrame) {
+      lastLine = await logSession({ fifo, line, count, skipFirst: lastLine, timeoutMs, onLine: (text) => {
+        const isMark = text.startsWith(markPrefix);
+        if (isMark) marks++;
+        else if (size === 0 && !text.startsWith(markPrefix.slice(0, 5)))
+          throw new Error(`the log of frame ${target} does not start in render_frame: ${text.slice(0, 40)}`);
+        if (!inFrame) return;
+        const ins = parseLine(text);
+        if (!ins) return;
+        if (isMark && marks > 1) { agg.endFrame(ins, target); inFrame = false; return; }
+        if (isMark) agg.frame.mark = text;
+        agg.feed(ins);
+        size++;
+      } });
+      await until("stop when its log ran out", stopped);
+    }
+    count = Math.ceil(size * 1.05) + 2048;
+    at = target + marks - 1;
+    if (process.env.CYCLEMODEL_DEBUG) console.error(`frame ${target}: ${marks} marks, ${size} lines; stopped at ${lastLine.slice(0, 13)}; screen ${(tmux("capture-pane", "-p", "-t", "t").match(/CS=\S+ +EIP=\S+/) || [])[0]}`);
+    atMark = lastLine.startsWith(markPrefix);
+    line(bp);
+  }
+  if (agg.frameList.length !== frames) throw new Error(`traced ${agg.frameList.length} frames of ${frames}`);
+}
+
 // Feeds the pipe's lines to agg until the window is complete: startup ends at
 // the first frame mark (the breakpoint also pauses the log there); frames
-// mode starts at a mark and ends at the (frames+1)-th.
-function read(fifo, agg, { mode, frames, onProgress }, timeoutMs) {
+// mode starts at a mark and ends at the (frames+1)-th.  The debugger closes
+// the log when its instruction count runs out (a whole /C walk is more than
+// one LOGL): then `resume` is called, which starts a new log into the same
+// pipe, and reading goes on from the instruction where the last one stopped.
+// A log that ends and cannot be resumed is an error, never a shorter window.
+function read(fifo, agg, { mode, frames, onProgress, resume }, timeoutMs) {
   return new Promise((resolve, reject) => {
-    const stream = fs.createReadStream(fifo, { highWaterMark: 1 << 20 });
-    const rl = readline.createInterface({ input: stream, crlfDelay: Infinity });
-    let n = 0, done = false;
+    let n = 0, done = false, stream = null, rl = null, resumes = 0;
     const timer = setTimeout(() => finish(new Error(`trace timed out after ${n} lines`)), timeoutMs);
     const finish = (err) => {
       if (done) return;
@@ -122,7 +232,14 @@ function read(fifo, agg, { mode, frames, onProgress }, timeoutMs) {
     // end): fail after a minute of silence rather than wait for the timeout.
     let last = Date.now();
     const stall = setInterval(() => { if (n && Date.now() - last > 60000) finish(new Error(`the log stalled after ${n} lines`)); }, 5000);
-    rl.on("line", (text) => {
+    const open = () => {
+      stream = fs.createReadStream(fifo, { highWaterMark: 1 << 20 });
+      rl = readline.createInterface({ input: stream, crlfDelay: Infinity });
+      rl.on("line", onLine);
+      rl.on("close", onClose);
+      stream.on("error", finish);
+    };
+    const onLine = (text) => {
       last = Date.now();
       if (done) return;
       const ins = parseLine(text);
@@ -132,9 +249,15 @@ function read(fifo, agg, { mode, frames, onProgress }, timeoutMs) {
       if (mode === "frames" && isMark && agg.marks === frames) { agg.finish(); return finish(); }
       agg.feed(ins);
       if (++n % 200000 === 0 && onProgress) onProgress(n);
-    });
-    rl.on("close", () => finish(done ? null : new Error(`the log ended after ${n} lines`)));
-    stream.on("error", finish);
+    };
+    const onClose = () => {
+      if (done) return;
+      if (!resume || !n || ++resumes > 64) return finish(new Error(`the log ended after ${n} lines (${agg.marks} frame marks)`));
+      console.error(`cyclemodel: the log ended after ${n} lines (${agg.marks} frame marks); resuming it`);
+      open();
+      resume().catch(finish);
+    };
+    open();
   });
 }
 
