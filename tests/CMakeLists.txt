@@ -130,7 +130,7 @@ if(NODE_EXECUTABLE)
   # The real-hardware cycle model (tools/cyclemodel): its cost table and trace
   # parser on hand-written lines and a committed fixture (no emulator), and its
   # dosbox-debug tracer on one real frame (exit 77 = dosbox-debug or tmux missing).
-  foreach(t costs parser)
+  foreach(t costs parser walk)
     add_test(NAME cyclemodel_${t} COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/cyclemodel/test_${t}.js)
     set_tests_properties(cyclemodel_${t} PROPERTIES TIMEOUT 30)
   endforeach()

@@ -22,5 +22,12 @@ if (!haveDosboxDebug()) { console.log("dosbox-debug or tmux missing: skipped"); 
   const blit = s.forms.find((f) => /^movsd .*rep/.test(f.form));
   assert.ok(blit && blit.count >= 1, "the blit's rep movsd was traced");
   assert.deepEqual(s.unknown, {}, "every form priced");
+  // Sampled (the whole walk's mode): frames 2, 4 and 6 whole, as the same
+  // frame traced alone gives it (frame 2 ends at frame 3's render_frame).
+  const sampled = await trace({ exe, data, args: "/BENCH", map, mode: "sample", skip: 2, every: 2, frames: 3, timeoutMs: 120000 });
+  assert.deepEqual(sampled.frameList.map((f) => f.index), [2, 4, 6], "the sampled frames are 2, 4, 6");
+  const alone = await trace({ exe, data, args: "/BENCH", map, mode: "frames", skip: 4, frames: 1, timeoutMs: 120000 });
+  // The sampled frame's log starts one instruction in (render_frame's push).
+  assert.equal(sampled.frameList[1].instructions, alone.frameList[0].instructions - 1, "frame 4 sampled = frame 4 alone");
   console.log("tracer: passed");
 })().catch((e) => { console.error(e.stack || e.message); process.exit(1); });

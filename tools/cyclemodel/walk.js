@@ -13,8 +13,25 @@ const { execFileSync } = require("child_process");
 // lines a frame (VGA 320x200 is 640x400 double-scanned), 70.086 Hz.
 const REFRESH_HZ = 25175000 / (800 * 449);
 const SLOT_MS = 1000 / REFRESH_HZ;
-// Of the 449 lines, 400 are shown: 200 rows of mode 13h, each twice.
-const LINES = 449, ROW_LINES = 2;
+// Of the 449 lines, 400 are shown: 200 rows of mode 13h, each twice, the
+// first 37 lines after the vertical retrace begins (src/render/present.h).
+const LINES = 449, ROW_LINES = 2, FIRST_LINE = 449 - 412;
+const VIEW_Y = 40, VIEW_H = 120;   // src/base/config.h, the game's view
+const beamAt = (row) => ((FIRST_LINE + ROW_LINES * row) * SLOT_MS) / LINES;
+
+// The race (beam_wait, src/render/present.cpp) for a present taking
+// `presentMs`, seen as one sweep down the view's rows (the traces hold each
+// frame's present time, not its rows): the earliest start at or after t at
+// which no refresh begins inside the span of (write time - beam time) over
+// the rows, with the program's margin.
+function raceStart(t, presentMs) {
+  const a = -beamAt(VIEW_Y), z = presentMs - beamAt(VIEW_Y + VIEW_H);
+  const margin = SLOT_MS / 128 + presentMs / 16;
+  const lo = Math.min(a, z) - margin, width = Math.abs(z - a) + 2 * margin;
+  if (width >= SLOT_MS) return Math.ceil(t / SLOT_MS - 1e-9) * SLOT_MS;
+  const x = (((t + lo) % SLOT_MS) + SLOT_MS) % SLOT_MS;
+  return x < SLOT_MS - width ? t : t + SLOT_MS - x;
+}
 
 // The walk's loop frames, from src/game/replay.cpp's BENCH_PATH (the legs'
 // frame counts), so that the tool follows the program.
@@ -46,17 +63,25 @@ const RULES = {
   // The wait for the start of a vertical retrace (3DAh bit 3) before the
   // blit: a frame that misses a refresh waits for the next whole one.
   retrace: (t) => Math.ceil(t / SLOT_MS - 1e-9) * SLOT_MS,
+  // Racing the beam (Play, /PLAY and /BENCH /VSYNC): a frame waits only
+  // while its copy would cross the beam.
+  race: (t, f) => raceStart(t, f.presentMs),
 };
 
 // Shown f/s under a rule: the frames in the walk's order, each drawn
 // (`ms - presentMs`), then presented when the rule lets it start, the next
-// frame drawn after that.  Frames that a later frame replaces before the
-// beam reaches them are shown too (the rate counts presents); the rules
-// present every frame.
+// frame drawn after that; a frame is shown when its present ends in a
+// refresh of its own (as the program counts them: Beam.shown), so never
+// more than one a refresh.
 function shown(frames, rule) {
-  let t = 0;
-  for (const f of frames) t = rule(t + f.ms - f.presentMs, f) + f.presentMs;
-  return (1000 * frames.length) / t;
+  let t = 0, n = 0, last = -1;
+  for (const f of frames) {
+    t = rule(t + f.ms - f.presentMs, f) + f.presentMs;
+    const refresh = Math.floor(t / SLOT_MS);
+    if (refresh !== last) n++;
+    last = refresh;
+  }
+  return (1000 * n) / t;
 }
 
 // frames: [{ms, presentMs}] on one machine.
@@ -94,4 +119,4 @@ function plot(series, { title, out }) {
   } finally { fs.rmSync(dir, { recursive: true, force: true }); }
 }
 
-module.exports = { REFRESH_HZ, SLOT_MS, LINES, ROW_LINES, walkLength, sampleOf, walkStats, shown, RULES, plot };
+module.exports = { REFRESH_HZ, SLOT_MS, LINES, ROW_LINES, raceStart, walkLength, sampleOf, walkStats, shown, RULES, plot };
