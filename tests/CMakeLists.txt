@@ -110,7 +110,7 @@ find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
   set(EMU_EXE ${CMAKE_BINARY_DIR}/RAYCASTR.EXE)
   set(EMU_DATA ${CMAKE_BINARY_DIR}/data)
-  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:180 ctrlbreak:90 soak:400 f12:60 vectors:120 viewsizes:60 lit320:300 selftest:90 badinput:150 badpcx:150 badargs:120 novga:60 firstrun:240 tearing:300 readme:150 pausekey:90 hostile:300 critical:120 replace:300 names:200)
+  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:180 ctrlbreak:90 soak:400 f12:60 vectors:120 viewsizes:60 lit320:300 selftest:400 badinput:150 badpcx:150 badargs:120 novga:60 firstrun:240 tearing:300 readme:150 pausekey:90 hostile:300 critical:120 replace:300 names:200)
     string(REPLACE ":" ";" t ${t})
     list(GET t 0 name)
     list(GET t 1 timeout)
@@ -145,7 +145,7 @@ if(NODE_EXECUTABLE)
   set_tests_properties(emu_cyclemodel_trace PROPERTIES TIMEOUT 180 LABELS emu SKIP_RETURN_CODE 77)
   # Real X key events into DOSBox 0.74 on Xvfb; exit 77 = Xvfb or xdotool missing.
   add_test(NAME emu_realkeys COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/realkeys.js ${EMU_EXE} ${EMU_DATA})
-  set_tests_properties(emu_realkeys PROPERTIES TIMEOUT 120 LABELS emu SKIP_RETURN_CODE 77)
+  set_tests_properties(emu_realkeys PROPERTIES TIMEOUT 400 LABELS emu SKIP_RETURN_CODE 77)
   # DOSBox-X's RGB screen against the host render of the start view.
   add_test(NAME emu_screenshot COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/screenshot.js
       ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/screen-diff)

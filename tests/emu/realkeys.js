@@ -17,11 +17,13 @@ if (missing.length) {
 }
 
 test("realkeys", async () => {
-  // The script starts when the batch runs the program; the wait covers the
-  // scene load before the int 9 handler is installed.
+  // The script starts when the batch runs the program and waits for the
+  // window to take mode 13h's size (set right before int 9 is hooked) and
+  // then for the first frames; the timeout is a safety net for a run that
+  // makes no progress, its message names the step waited for.
   const r = await harness.run({
-    ...paths(), emulator: "dosbox074", cycles: "fixed 20000", timeoutMs: 60000,
-    keys: [{ wait: 3000 }, { hold: "UP", ms: 1500 }, { wait: 300 }, { hold: "ESC", ms: 150 }],
+    ...paths(), emulator: "dosbox074", cycles: "fixed 20000", timeoutMs: 300000,
+    keys: [{ waitVideo: "640x400" }, { wait: 500 }, { hold: "UP", ms: 1500 }, { wait: 300 }, { hold: "ESC", ms: 150 }],
   });
   checkReport(r.lines);
   const pos = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");

@@ -35,8 +35,11 @@ async function runDosbox074(opts) {
     const program = path.basename(exe).toUpperCase();
     fs.writeFileSync(path.join(dir, "RUN.BAT"), makeBatch({ program, args, logFile: LOG }));
     fs.writeFileSync(path.join(dir, "dosbox.conf"), dosboxConf(dir, { cputype, cycles }));
-    const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, () => readLog(dir), x && x.display);
-    const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN).catch((e) => { run.kill(); throw e; });
+    const what = { step: null, ended: false };   // the key script's wait, for the messages
+    const seen = () => (what.step ? `the key script waited for ${what.step}; ` : "") + `seen so far:\n${readLog(dir)}`;
+    const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, seen, x && x.display);
+    run.done.finally(() => { what.ended = true; }).catch(() => {});
+    const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN, what).catch((e) => { run.kill(); throw e; });
     const [log] = await Promise.all([run.done, played]);
     const raw = readLog(dir);
     const result = { emulator: "dosbox074", ...parseConsole(raw), raw, dosboxLog: log, shots: [], files: {} };
@@ -62,7 +65,7 @@ function spawnDosbox(conf, timeoutMs, seenSoFar, display) {
     child.stderr.on("data", (d) => (log += d));
     const timer = setTimeout(() => {
       child.kill("SIGKILL");
-      reject(new Error(`timed out after ${timeoutMs} ms; seen so far:\n${seenSoFar()}`));
+      reject(new Error(`timed out after ${timeoutMs} ms; ${seenSoFar()}`));
     }, timeoutMs);
     child.on("error", (e) => { clearTimeout(timer); reject(e); });
     child.on("exit", () => { clearTimeout(timer); resolve(log); });

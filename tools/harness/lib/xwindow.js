@@ -44,26 +44,45 @@ function startXvfb() {
 }
 
 // Plays a key script into the DOSBox window on display once log() shows
-// the batch started the program.  Steps: press, release, hold, wait, waitFor.
-async function playX(display, script, log, started) {
-  const xdo = (...args) => execFileSync("xdotool", args, { env: { ...process.env, DISPLAY: display }, timeout: 15000 })
+// the batch started the program.  Steps: press, release, hold, wait,
+// waitFor, waitVideo ("640x400": the window's size once the program set
+// mode 13h).  Every wait is for the emulator's progress (its log, its
+// window), with no limit of its own: the run's timeout (dosbox074.js) ends a
+// run that makes none, and its message names the step waited for (what()).
+async function playX(display, script, log, started, what) {
+  const xdo = (...args) => execFileSync("xdotool", args, { env: { ...process.env, DISPLAY: display }, timeout: 60000 })
     .toString().trim();
-  await until(() => log().includes(started), 60000, "the batch did not start the program");
+  what.step = "the batch to start the program (its marker in the log)";
+  await until(() => log().includes(started), what);
+  what.step = "the DOSBox window";
   const win = xdo("search", "--sync", "--name", "DOSBox").split("\n")[0];
   xdo("windowfocus", "--sync", win);           // SDL takes keys only when focused
   for (const s of script) {
+    what.step = JSON.stringify(s);
     if ("press" in s) xdo("keydown", keysym(s.press));
     else if ("release" in s) xdo("keyup", keysym(s.release));
     else if ("hold" in s) { xdo("keydown", keysym(s.hold)); await sleep(s.ms ?? 100); xdo("keyup", keysym(s.hold)); }
     else if ("wait" in s) await sleep(s.wait);
-    else if ("waitFor" in s) await until(() => log().includes(s.waitFor), s.timeout ?? 30000, `"${s.waitFor}" did not appear`);
+    else if ("waitFor" in s) await until(() => log().includes(s.waitFor), what);
+    else if ("waitVideo" in s) await until(() => windowSize(xdo, win) === s.waitVideo, what);
     else throw new Error(`DOSBox 0.74 runs take no ${Object.keys(s)[0]} step`);
   }
+  what.step = null;
 }
 
-async function until(ok, ms, what) {
-  for (const end = Date.now() + ms; !ok(); await sleep(100))
-    if (Date.now() > end) throw new Error(what);
+// "WxH" of the window (DOSBox 0.74 sizes it to the video mode: 640x400 for
+// mode 13h, 720x400 for text).
+function windowSize(xdo, win) {
+  const m = /Geometry: (\d+x\d+)/.exec(xdo("getwindowgeometry", win));
+  return m ? m[1] : null;
+}
+
+// Polls ok() until it holds; DOSBox exiting first (what.ended) is an error.
+async function until(ok, what) {
+  while (!ok()) {
+    if (what.ended) throw new Error(`DOSBox exited while the key script waited for ${what.step}`);
+    await sleep(100);
+  }
 }
 
 module.exports = { startXvfb, playX, missingTools, keysym };
