@@ -82,7 +82,7 @@ columns_left    dw ?                    ; columns not yet in a run
 ; %1 = RayStart, %2 = step table, %3 = pov << 16, %4 = step sign (1: +).
 ; bias = -1 for a negative step: a cross exactly on a line then names the
 ; cell the ray enters (cast.cpp); the walk's end gives the unit back
-; (WALK_XZ/WALK_YZ %4).
+; (WALK_XZ/WALK_YZ %4) but where the hit is on the line (face_column).
 %macro FIRST_CROSS 4
         mov     ebx,[fs:bp+%2]          ; ebx = step
         mov     eax,ebx                 ; edx:eax = step * first (first = |along - pov|
@@ -144,8 +144,9 @@ ENDIF
 
 ; The XZ walk (walk<MAP_CELLS, 1>) over cx boundaries from RayStart %1, step ebx,
 ; %2 = dk (the map step, +-1), %3 = where to go on nothing, %4 = the cross
-; step's sign (1: +; 0: the bias of FIRST_CROSS is taken back on a hit).  Leaves al =
-; face (1..16), esi = its cross, di = &xwall[...] of its boundary.
+; step's sign (1: +; 0: the bias of FIRST_CROSS is taken back on a hit off
+; the line).  Leaves al = face (1..16), esi = the cross its texture column
+; is taken from (face_column), di = &xwall[...] of its boundary.
 %macro WALK_XZ 4
         mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
@@ -170,7 +171,11 @@ ENDIF
         cmp     al,EDGE                 ; f == EDGE: nothing
         je      %3                      ;   return 0
 IF %4 = 0
-        inc     esi                     ; cross -= bias: the hit's own cross
+        inc     esi                     ; cross -= bias: the hit's own cross, unless that is
+        test    esi,CELL_FRACTION       ;   exactly on the line: the far end of the face
+        jnz     short %%own             ;   below it, whose last column (face_column) the
+        dec     esi                     ;   walked cross gives
+%%own:
 ENDIF
 %endmacro
 
@@ -195,7 +200,11 @@ ENDIF
         cmp     al,EDGE                 ; f == EDGE: nothing
         je      %3                      ;   return 0
 IF %4 = 0
-        inc     esi                     ; cross -= bias: the hit's own cross
+        inc     esi                     ; cross -= bias: the hit's own cross, unless that is
+        test    esi,CELL_FRACTION       ;   exactly on the line: the far end of the face
+        jnz     short %%own             ;   below it, whose last column (face_column) the
+        dec     esi                     ;   walked cross gives
+%%own:
 ENDIF
 %endmacro
 

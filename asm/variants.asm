@@ -12,8 +12,9 @@
 ;    plane at right angles), so that axis's 65 boundaries lie within 65 *
 ;    2^38 / 46000 < 2^29 = FAR_LIMIT and its map border (EDGE) ends the walk
 ;    first; the other axis is looked at only while its side is smaller.
-;  * dda: the texture column is (pov + the high dword of perp * r) & 63,
-;    the bits 16..21 of the C++'s cross without forming it.
+;  * dda: the texture column comes from (pov + the high dword of perp * r)
+;    & 255, the bits 16..23 of the C++'s cross without forming it, less the
+;    face's start & 255 (DDA_COLUMN).
 ;  * fine: the major and minor walks test the map bounds at every boundary
 ;    (as the C++) and need no count: the stepping axis meets EDGE on the map
 ;    border within 65 boundaries.  The minor walk keeps its remainder less
@@ -94,6 +95,7 @@ wall_base       dw ?                    ; fine: w
 offset_ptr      dw ?                    ; fine: &f->offset[i]
 cos_ptr         dw ?                    ; fine: &f->view_cos[i]
 cell0           dw ?                    ; dda: w + (y >> 6) * 64 + (x >> 6)
+dda_w           dw ?                    ; dda: w (a hit's cell is its pointer less w)
 dda_c           dw ?                    ; dda: c
 dda_v           dw ?                    ; dda: v
 cam_ptr         dw ?                    ; &c->camera[i]
@@ -101,8 +103,8 @@ quarter_ptr     dw ?                    ; &c->quarter[i]
 slice_ptr       dw ?                    ; &v->slice[i]
 columns_left    dw ?                    ; columns still to cast
 view_angle      dw ?                    ; the POV's angle
-pov_x_lo        db ?                    ; x & 255: the texture column's base
-pov_y_lo        db ?                    ; y & 255
+pov_x_lo        db ?                    ; dda: x & 255: the texture column's base
+pov_y_lo        db ?                    ; dda: y & 255
 east            db ?                    ; fine: the column faces east (1) or not (0)
 south           db ?                    ; fine: south (1) or not
 hx_face         db ?                    ; fine, float: the XZ hit's face (0: none)
@@ -235,6 +237,19 @@ ENDIF
         cmp     ecx,edx                 ; side_x >= side_y: a y boundary next
 %endmacro
 
+; dl = dda_column's col from dl = (cross >> 16) & 255 and al = (its face's
+; start) & 255: u = their difference, held to 0..63 (the C++'s u is within
+; a unit of 0..64, so modulo 256 as a signed byte it is the same).
+%macro DDA_COLUMN 0
+        sub     dl,al                   ; u = (cross >> 16) - cell * 64
+        cmp     dl,TEX-1                ; 0..63: col = u
+        jbe     short %%col
+        sar     dl,7                    ; u < 0: -1, u > 63: 0
+        not     dl                      ; u < 0: 0, u > 63: -1
+        and     dl,TEX-1                ; col = 0 or 63
+%%col:
+%endmacro
+
 ; One quadrant's walk and hits (%1: its name, %2: east 1 or west 0, %3:
 ; south 1 or north 0): the steps and the faces' offsets are constants,
 ; and each axis's loop is unrolled twice (half the taken jumps).
@@ -267,8 +282,11 @@ dda_xhit%1:
         xor     ch,ch
         mov     eax,[ray_dy]            ; edx = (perp * rdy) >> 32
         imul    esi
-        add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
-        and     dl,TEX-1
+        add     dl,[pov_y_lo]           ; dl = (cross >> 16) & 255, cross = (y << 16) + (perp * rdy >> 16)
+        mov     ax,bx                   ; al = (map_y * 64) & 255: the face's start
+        sub     ax,[dda_w]
+        and     al,-CELL
+        DDA_COLUMN                      ; col = dda_column(cross, map_y)
 IF %2 = 0
         xor     dl,TEX-1                ; west: col = 63 - col
 ENDIF
@@ -281,8 +299,11 @@ dda_yhit%1:
         mov     ch,1
         mov     eax,[ray_dx]            ; edx = (perp * rdx) >> 32
         imul    esi
-        add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
-        and     dl,TEX-1
+        add     dl,[pov_x_lo]           ; dl = (cross >> 16) & 255, cross = (x << 16) + (perp * rdx >> 16)
+        mov     ax,bx                   ; al = (map_x * 64) & 255: the face's start
+        sub     ax,[dda_w]
+        shl     al,6
+        DDA_COLUMN                      ; col = dda_column(cross, map_x)
 IF %3
         xor     dl,TEX-1                ; south: col = 63 - col
 ENDIF
@@ -326,7 +347,9 @@ PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:wo
         mov     cx,[word x]
         shr     cx,6
         add     ax,cx
-        add     ax,[w]
+        mov     dx,[w]                  ; dda_w = w
+        mov     [dda_w],dx
+        add     ax,dx
         mov     [cell0],ax
         mov     ax,[c]                  ; dda_c = c, dda_v = v (bp is delta_x in the loop)
         mov     [dda_c],ax
@@ -470,13 +493,17 @@ ENDP    fine_set%1
         FINE_SET 0
         FINE_SET 1
 
-; A walk's end: al = the face met (EDGE: nothing); the hit's cross = cross
-; - bias.  Returns from the walk.
+; A walk's end: al = the face met (EDGE: nothing); esi = the cross its
+; texture column is taken from (face_column): cross - bias, or the walked
+; cross where that is exactly on the line.  Returns from the walk.
 fine_hit:
         cmp     al,EDGE                 ; EDGE: nothing
         je      short fine_none
-        sub     esi,[cur_bias]          ; the hit's cross = cross - bias
-        RET
+        sub     esi,[cur_bias]          ; the hit's own cross = cross - bias, unless that
+        test    esi,CELL_FRACTION       ;   is exactly on the line: toward negative cross
+        jnz     short @@own             ;   the far end of the face below it, whose last
+        add     esi,[cur_bias]          ;   column the walked cross gives
+@@own:  RET
 fine_none:
         xor     al,al                   ; f = 0
         RET
@@ -873,6 +900,7 @@ ELSE
         sub     bx,1
 ENDIF
         jb      short @@out
+        dec     [dword fl_n]            ; --cross: the far end of the face below, its last unit
 @@look: fstp    st0                     ; st0 = t, st1 = q
         mov     al,[bx+di]              ; f = map[line * line stride + k * boundary stride]
         test    al,al

@@ -16,7 +16,9 @@
 //    degree rays through wall joints).  So a ray whose cross step is
 //    negative starts its cross 1/65536 unit toward its direction (bias -1)
 //    and the hit's cross gets the unit back.  Only a cross exactly on a
-//    line changes its cell; the texture column and the walk are unchanged.
+//    line changes its cell, and its texture column: the hit is then at the
+//    far end of the face below the line, whose last column it shows
+//    (face_column), not the next face's first.  The walk is unchanged.
 #include "render/cast.h"
 
 namespace {
@@ -67,7 +69,7 @@ AxisHit ray_xz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 ang
     fix16_16 cross = (y << 16) + (fix16_16)(((i64)abs32(along - x) * step) >> 6) + bias;
     i32 k = along >> 6;
     u8 f = walk<MAP_CELLS, 1>(w->xwall, k, cross, step, east ? 1 : -1, boundaries_within(abs32(along - x), reach));
-    return f ? AxisHit{f, k << 6, cross - bias} : AxisHit{0, 0, 0};
+    return f ? AxisHit{f, k << 6, face_column(cross, bias)} : AxisHit{0, 0, 0};
 }
 
 AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, i32 reach)
@@ -80,7 +82,7 @@ AxisHit ray_yz(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 ang
     fix16_16 cross = (x << 16) + (fix16_16)(((i64)abs32(along - y) * step) >> 6) + bias;
     i32 k = along >> 6;
     u8 f = walk<1, MAP_CELLS>(w->ywall, k, cross, step, south ? 1 : -1, boundaries_within(abs32(along - y), reach));
-    return f ? AxisHit{f, k << 6, cross - bias} : AxisHit{0, 0, 0};
+    return f ? AxisHit{f, k << 6, face_column(cross, bias)} : AxisHit{0, 0, 0};
 }
 
 // Both rays; the nearer wins, ties go to XZ.  The ray across the axis the
@@ -105,11 +107,11 @@ RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 an
         if (hx.face) lx = ray_length(hx.along, x, sec);
     }
     if (hx.face && lx <= ly) {
-        u8 col = (u8)((hx.cross >> 16) & (TEX - 1));
+        u8 col = hx.column;
         return RayHit{hx.face, true, faces_east(angle) ? col : (u8)(TEX - 1 - col), (fix16_16)lx};
     }
     if (hy.face) {
-        u8 col = (u8)((hy.cross >> 16) & (TEX - 1));
+        u8 col = hy.column;
         return RayHit{hy.face, false, faces_south(angle) ? (u8)(TEX - 1 - col) : col, (fix16_16)ly};
     }
     return RayHit{0, false, 0, 0x7FFFFFFF};

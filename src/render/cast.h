@@ -5,13 +5,26 @@
 
 // What one axis ray found.  face: the boundary map value (0 = nothing: the
 // ray left the map or was not cast).  along: the boundary's coordinate on
-// the ray's stepping axis (world units, a multiple of 64); cross: the hit's
-// coordinate on the other axis (16.16 world units).
+// the ray's stepping axis (world units, a multiple of 64); column: the
+// hit's unit along its face, 0..63, before the orientation (face_column).
 struct AxisHit {
     u8 face;
     i32 along;
-    fix16_16 cross;
+    u8 column;
 };
+
+// The texture column, before the orientation of docs/design.md, of a walk's
+// hit: `walked` is the 16.16 cross that chose the cell, the hit's own cross
+// plus bias (-1 toward smaller cross: on a line the ray enters the cell
+// below it).  It is the own cross's unit along the face, except at the far
+// end of that face below -- the own cross exactly on the line -- where it
+// is the face's last unit, TEX - 1, never the next face's 0.
+constexpr fix16_16 CELL_FRACTION = ((fix16_16)CELL << 16) - 1; // the 16.16 bits below a grid line
+inline u8 face_column(fix16_16 walked, fix16_16 bias)
+{
+    fix16_16 own = walked - bias;
+    return (u8)((((own & CELL_FRACTION) ? own : walked) >> 16) & (TEX - 1));
+}
 
 // The XZ ray steps from x boundary to x boundary (walls of constant x), the
 // YZ ray from y boundary to y boundary.  (x, y) in world units.  Only the

@@ -227,6 +227,50 @@ void walls_case(Engine *e, const Routines &ref, const Routines &test, int k, Sel
     frame_check(r, e->pov, what.c_str(), differ(screen, VIEW_W, view, SCREEN_W, VIEW_W, VIEW_H));
     ++r->frames;
 }
+
+// The fans centred on `count` angles from `first`, `step` apart, from (x,
+// y) in every precision this machine has (fine: its tables; float: a 387).
+void fans(Engine *e, const Routines &ref, const Routines &test, bool fine, i32 x, i32 y, i32 first, i32 step, int count,
+          SelftestResult *r)
+{
+    if (r->poll) r->poll();
+    for (int p = 0; p < PRECISIONS; ++p) {
+        if ((p == (int)Precision::FINE && !fine) || (p == (int)Precision::FLOAT && !plat::has_fpu())) continue;
+        for (int n = 0; n < count; ++n) view_case(e, ref, test, (Precision)p, x, y, first + n * step, r);
+    }
+}
+
+bool solid(const u8 *cells, i32 row, i32 col)
+{
+    return row < 0 || col < 0 || row >= MAP_CELLS || col >= MAP_CELLS || cells[row * MAP_CELLS + col];
+}
+
+// POVs whose rays meet faces exactly at their ends (cast.h: face_column),
+// FACE_END_POVS of each kind spread over the map: grid corners of open
+// cells touching a wall (the rays back across the corner's two lines hit
+// those faces at distance 0, in every precision) and points DIAGONAL units
+// from an open cell's corner on one of its diagonals, both diagonals in
+// turn (the seed's 45 degree rays meet every wall at a grid corner).  Each
+// casts the four fans centred on the diagonals: every quadrant, X and Y
+// walls, both texture orientations, far ends and starts.
+constexpr int FACE_END_POVS = 8;
+constexpr i32 DIAGONAL = 13;
+void face_end_cases(Engine *e, const Routines &ref, const Routines &test, bool fine, SelftestResult *r)
+{
+    const u8 *cells = e->scene.cells;
+    int corners = 0, diagonals = 0;
+    for (i32 n = 0; n < MAP_CELLS * MAP_CELLS; ++n) {
+        i32 cell = n * CELL_STRIDE % (MAP_CELLS * MAP_CELLS), row = cell / MAP_CELLS, col = cell % MAP_CELLS;
+        if (solid(cells, row, col) || !row || !col) continue;
+        i32 x = col * CELL, y = row * CELL;
+        if (solid(cells, row - 1, col - 1) || solid(cells, row - 1, col) || solid(cells, row, col - 1)) {
+            if (corners++ < FACE_END_POVS) fans(e, ref, test, fine, x, y, ANGLE_90 / 2, ANGLE_90, 4, r);
+        } else if (diagonals < FACE_END_POVS) {
+            i32 dy = diagonals++ % 2 ? CELL - DIAGONAL : DIAGONAL; // the diagonal through (x, y) or (x, y + 64)
+            fans(e, ref, test, fine, x + DIAGONAL, y + dy, ANGLE_90 / 2, ANGLE_90, 4, r);
+        }
+    }
+}
 } // namespace
 
 void selftest_rays(Engine *e, const Routines &ref, const Routines &test, SelftestResult *r)
@@ -241,13 +285,11 @@ void selftest_rays(Engine *e, const Routines &ref, const Routines &test, Selftes
     for (i32 row = 0; row < MAP_CELLS; row += POV_STRIDE)
         for (i32 col = 0; col < MAP_CELLS; col += POV_STRIDE, ++n) {
             const i32 *d = offsets[n % 6];
-            if (r->poll) r->poll();
-            for (int p = 0; p < PRECISIONS; ++p) {
-                if ((p == (int)Precision::FINE && !fine) || (p == (int)Precision::FLOAT && !plat::has_fpu())) continue;
-                for (i32 a = HALF_FOV; a < ANGLES; a += VIEW_W) // the fans cover every angle once
-                    view_case(e, ref, test, (Precision)p, col * CELL + d[0], row * CELL + d[1], a, r);
-            }
+            // the fans cover every angle once
+            fans(e, ref, test, fine, col * CELL + d[0], row * CELL + d[1], HALF_FOV, VIEW_W,
+                 (ANGLES - HALF_FOV + VIEW_W - 1) / VIEW_W, r);
         }
+    face_end_cases(e, ref, test, fine, r);
 }
 
 namespace {

@@ -36,7 +36,7 @@ double q62_to_double(i64 v) { return (double)((v + 512) >> 10) * 0x1p-52; }
 
 struct Hit {
     u8 face;
-    i32 cross; // (int) of the hit's cross coordinate, 0..WORLD-1
+    i32 cross; // the unit along the wall whose texel the hit shows, 0..WORLD-1
     double t;  // along D
 };
 
@@ -53,7 +53,10 @@ struct Hit {
         double t = (k * CELL - p) * inv, c = q + t * dq;
         if (!(c >= 0 && c < WORLD)) return Hit{0, 0, 0};
         i32 cross = (i32)c, line = cross >> 6;
-        if (dq < 0 && c == line * CELL && --line < 0) return Hit{0, 0, 0}; // on a line: the cell it enters
+        if (dq < 0 && c == line * CELL) { // on a line: the cell it enters, at its face's far end
+            if (--line < 0) return Hit{0, 0, 0};
+            --cross; // the face's last unit, not the next face's first
+        }
         u8 f = map[line * line_stride + k * boundary_stride];
         if (f) return f == EDGE ? Hit{0, 0, 0} : Hit{f, cross, t};
     }

@@ -171,12 +171,13 @@ namespace {
 struct FineAxis {
     u8 face;
     i32 along;
-    fix16_16 cross;
+    u8 column; // the hit's unit along its face (face_column)
 };
 
 // A walk's cross: base (the POV's cross coordinate << 16) plus or minus
 // the offset, with bias -1 toward negative cross (as cast.cpp: a cross
-// exactly on a line names the cell the ray enters).
+// exactly on a line names the cell the ray enters, and its texture column
+// is that face's last, face_column).
 struct Cross {
     fix16_16 base, bias;
     bool forward;
@@ -204,7 +205,7 @@ struct BoundaryMap {
     for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
         if ((u32)cross >= CROSS_LIMIT) break;
         u8 f = m.at(k, cross);
-        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
+        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, face_column(cross, c.bias)};
         cross = c.step(cross, step);
     }
     return FineAxis{0, 0, 0};
@@ -223,7 +224,7 @@ struct BoundaryMap {
     for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
         if ((u32)cross >= CROSS_LIMIT) break;
         u8 f = m.at(k, cross);
-        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
+        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, face_column(cross, c.bias)};
         rest += per.r;
         bool carry = rest >= (u32)t;
         if (carry) rest -= (u32)t;
@@ -263,11 +264,9 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
         u8 style = 0, col = 0;
         u32 len = 0;
         if (hx.face && lx <= ly) {
-            col = (u8)((hx.cross >> 16) & (TEX - 1));
-            style = hx.face, len = lx, col = east ? col : (u8)(TEX - 1 - col);
+            style = hx.face, len = lx, col = east ? hx.column : (u8)(TEX - 1 - hx.column);
         } else if (hy.face) {
-            col = (u8)((hy.cross >> 16) & (TEX - 1));
-            style = hy.face, len = ly, col = south ? (u8)(TEX - 1 - col) : col;
+            style = hy.face, len = ly, col = south ? (u8)(TEX - 1 - hy.column) : hy.column;
         }
         bool y_wall = style && !(hx.face && lx <= ly);
         finish_column(v, i, style, col, y_wall, style ? perp_units(len, f->view_cos[i]) : 0, fine_to_quarter(a), raw);
@@ -280,6 +279,21 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
 // deltaDist are perpendicular distances (world units, 16.16), so the wall
 // distance needs no fish-eye correction.  Both are capped at FAR_LIMIT
 // (out of the map), so every sum stays below 2^30.
+
+namespace {
+// The texture column (before the orientation) of a hit at 16.16 cross on
+// the face of cell `cell` along the wall (map_y for an X wall, map_x for a
+// Y wall): the cross's unit on that face, held to it.  The cross comes
+// from the rounded perp * r, so a hit at a face's end may land a hair past
+// it; it shows that end's column (the far end's 63, not the next face's 0),
+// as the walk found this cell's face.  (The rounding moves it well under a
+// unit: asm/variants.asm takes the difference modulo 256.)
+u8 dda_column(fix16_16 cross, i32 cell)
+{
+    i32 u = (cross >> 16) - cell * CELL;
+    return (u8)(u < 0 ? 0 : u >= TEX ? TEX - 1 : u);
+}
+} // namespace
 
 void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v, i32 *raw)
 {
@@ -312,7 +326,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
                     if (f == EDGE) break;
                     perp = side_x;
                     fix16_16 cross = fits32(((i64)y << 16) + (((i64)perp * rdy) >> 16));
-                    col = (u8)((cross >> 16) & (TEX - 1));
+                    col = dda_column(cross, map_y);
                     style = f, col = east ? col : (u8)(TEX - 1 - col);
                     break;
                 }
@@ -326,7 +340,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
                     perp = side_y;
                     y_wall = true;
                     fix16_16 cross = fits32(((i64)x << 16) + (((i64)perp * rdx) >> 16));
-                    col = (u8)((cross >> 16) & (TEX - 1));
+                    col = dda_column(cross, map_x);
                     style = f, col = south ? (u8)(TEX - 1 - col) : col;
                     break;
                 }

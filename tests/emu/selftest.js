@@ -8,7 +8,7 @@ const assert = require("node:assert/strict");
 const { harness, paths } = require("./common");
 
 test("selftest", async () => {
-  const r = await harness.run({ ...paths(), args: "/SELFTEST", cycles: "fixed 50000", timeoutMs: 60000 });
+  const r = await harness.run({ ...paths(), args: "/SELFTEST", cycles: "fixed 50000", timeoutMs: 120000 });
   const line = r.lines.find((l) => l.startsWith("SELFTEST:")) ?? "";
   const m = /^SELFTEST: (\d+) rays, (\d+) frames, (\d+) mismatches$/.exec(line);
   assert.ok(m !== null, `summary line: ${JSON.stringify(r.lines)}`);

@@ -96,7 +96,8 @@ TEST(Selftest, FullRunFindsOnlyThePlantedError)
     EXPECT_EQ(r.frames, 80u + 6 * 8 + 3 * 30);
     EXPECT_EQ(r.mismatches, 2u); // y = 128 + 1 and 320 + 1, as in CatchesAWrongGenView
     EXPECT_NE(std::string(r.first.c_str()).find("column 77 "), std::string::npos) << r.first.c_str();
-    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 368640 rays, 218 frames, 2 mismatches\n");
+    // 64 POVs x 6 fans and 16 face-end POVs x 4 fans, 4 precisions, 240 rays
+    EXPECT_STREQ(selftest_summary(r).c_str(), "SELFTEST: 430080 rays, 218 frames, 2 mismatches\n");
     EXPECT_EQ(l.e->plan.walls, WallKind::TEXTURED); // the scene's plan again
 }
 

@@ -139,8 +139,9 @@ int main(int argc, char **argv)
     constant("MIN_DISTANCE", MIN_DISTANCE, "corrected distances are MIN_DISTANCE..");
     constant("MAX_DISTANCE", MAX_DISTANCE, "  ..MAX_DISTANCE-1");
     constant("MAX_HEIGHT", MAX_HEIGHT, "the tallest slice, rows");
-    line("; render/map.h, render/draw.h, render/present.h, render/effects.h");
+    line("; render/map.h, render/cast.h, render/draw.h, render/present.h, render/effects.h");
     constant("EDGE", EDGE, "the map border's face");
+    constant("CELL_FRACTION", CELL_FRACTION, "a 16.16 cross's bits below a grid line (0: on the line)");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The colormap and the lit drawer's column buffer (FRAME, 16 bits); with
     // LIGHT_IN_DGROUP (320x160) the colormap is light_dgroup instead.
