@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 #include "render/cast.h"
-#include "cast_reference.h"
+#include "accuracy.h"
 #include "world.h"
 
 namespace {
@@ -27,8 +27,6 @@ std::vector<std::pair<int, int>> positions(const World &w, int stride)
     return p;
 }
 
-int circular(int a, int b) { return std::min((a - b + 64) % 64, (b - a + 64) % 64); }
-
 // What the sweep did with each ray: every ray is exactly one of compared
 // (style, wall, length and texture column checked against the exact hit),
 // corner_style (a tie at a grid corner, the other wall taken) or missed
@@ -40,14 +38,13 @@ struct Tally {
 void check_ray(const World &w, int x, int y, int a, Tally *t)
 {
     RayHit h = cast_ray(w.walls.get(), w.trig.get(), x, y, a);
-    ExactHit e = exact_cast(w.scene->cells, x, y, a);
+    ExactHit e = exact_cast(w.scene->cells, x, y, exact_angle(a));
     ++t->rays;
     if (h.style != e.style || h.x_wall != e.x_wall) {
         // Only a ray through (a hair from) a grid corner may pick the other
         // wall: the two axis hits are then equally long within the 16.16
         // length precision.
-        ExactHit ex = exact_axis(w.scene->cells, x, y, a, true), ey = exact_axis(w.scene->cells, x, y, a, false);
-        bool tie = ex.style && ey.style && std::fabs(ex.length - ey.length) < 2e-5 * e.length + 0.02;
+        bool tie = e.other_length >= 0 && std::fabs(e.other_length - e.length) < 2e-5 * e.length + 0.02;
         ASSERT_TRUE(tie) << "pov " << x << "," << y << " angle " << a << ": style " << (int)h.style << " vs exact "
                          << e.style;
         ++t->corner_style;
@@ -58,11 +55,9 @@ void check_ray(const World &w, int x, int y, int a, Tally *t)
         return;
     }
     ASSERT_NEAR(h.length / 65536.0, e.length, 1e-4 * e.length + 0.02) << x << "," << y << " a=" << a;
-    bool rev = e.x_wall ? !(a < ANGLE_90 || a > ANGLE_270) : (a > 0 && a < ANGLE_180);
-    int col = (int)std::floor(e.cross) & 63;
-    if (rev) col = 63 - col;
-    ASSERT_LE(circular(h.texcol, col), std::fabs(e.cross - std::round(e.cross)) < 1e-3 ? 1 : 0)
-        << x << "," << y << " a=" << a;
+    ASSERT_TRUE(exact_column_ok(h.texcol, e, exact_angle(a), acc::tolerance(Precision::SEED).edge))
+        << x << "," << y << " a=" << a << ": texcol " << (int)h.texcol << " vs exact "
+        << exact_texcol(e, exact_angle(a)) << " (cross " << e.cross << ")";
     ++t->compared;
 }
 
@@ -109,10 +104,10 @@ TEST(Cast, PerpendicularDistanceHasNoFishEye)
     World w("FIG1.SCN");
     View v;
     gen_view(w.walls.get(), w.trig.get(), 96, 96, 0, &v);
-    ExactHit centre = exact_cast(w.scene->cells, 96, 96, 0);
+    ExactHit centre = exact_cast(w.scene->cells, 96, 96, exact_angle(0));
     for (int i = 0; i < VIEW_W; ++i) {
         const Slice &c = v.slice[i];
-        ExactHit e = exact_cast(w.scene->cells, 96, 96, c.angle);
+        ExactHit e = exact_cast(w.scene->cells, 96, 96, exact_angle(c.angle));
         if (!e.x_wall || e.style != centre.style) continue;
         EXPECT_NEAR(c.distance, centre.length, 0.6) << i;
     }
@@ -124,7 +119,7 @@ TEST(Cast, RaysLeavingAnOpenMapEdgeHitNothing)
     int found = 0;
     for (auto [x, y] : positions(w, 1))
         for (int a = 0; a < ANGLES; a += 4) {
-            ExactHit e = exact_cast(w.scene->cells, x, y, a);
+            ExactHit e = exact_cast(w.scene->cells, x, y, exact_angle(a));
             if (e.style) continue;
             ++found;
             RayHit h = cast_ray(w.walls.get(), w.trig.get(), x, y, a);

@@ -171,3 +171,79 @@ TEST(Scenes, SeedDiagonalsEnterTheCornerCell)
 }
 
 } // namespace
+
+namespace {
+// POVs whose rays hit faces exactly at their ends, on map w: every grid
+// corner with its own cell open and a solid cell touching it (the rays
+// back across its two lines hit those faces at distance 0, exactly at the
+// corner), and with `diagonals` points on the two diagonals through every
+// open cell's corner, 13 and 32 units from it (the seed's exact 45 degree
+// rays then meet the faces at grid corners).
+std::vector<std::pair<int, int>> face_end_povs(const World &w, bool diagonals)
+{
+    std::vector<std::pair<int, int>> povs;
+    auto solid = [&w](int r, int c) { return r < 0 || c < 0 || r >= 64 || c >= 64 || w.cells[r * 64 + c]; };
+    for (int r = 1; r < 64; ++r)
+        for (int c = 1; c < 64; ++c) {
+            if (solid(r, c)) continue;
+            if (solid(r - 1, c - 1) || solid(r - 1, c) || solid(r, c - 1)) povs.push_back({c * 64, r * 64});
+            if (!diagonals) continue;
+            for (int d : {13, 32})
+                for (auto [x, y] : {std::pair{c * 64 + d, r * 64 + d}, {c * 64 + d, r * 64 + 64 - d}})
+                    if (w.open(x, y)) povs.push_back({x, y});
+        }
+    return povs;
+}
+} // namespace
+
+// A hit exactly at a face's end shows that face's own column: at the far
+// end (the ray reaching the line toward smaller cross) its last, 63 before
+// the orientation, never the next face's 0; at the start its first.  For
+// seed, fine and float, every column of six fans (all 1440 angles) from
+// face_end_povs whose exact ray ends exactly on a grid line and which hits
+// that wall (style and axis) has the exact texture column, counted by
+// quadrant, wall and end, so that each case the rule has is met: far ends
+// on X walls looking north (quadrants 2, 3), on Y walls looking west (1,
+// 2), both orientations; starts on X walls looking south (0, 1), on Y
+// walls looking east (0, 3).  The diagonals are the seed's: the others'
+// rays are never exactly 45 degrees.  (dda is left out: at
+// distance 0 its walk starts in the POV's own cell, not the one the ray
+// enters; its hits a hair past a face's end are the suite's, above.)
+TEST(Scenes, FaceEndsShowTheFacesOwnColumn)
+{
+    for (Precision p : {Precision::SEED, Precision::FINE, Precision::FLOAT}) {
+        long far[4][2] = {}, start[4][2] = {}; // [quadrant][x wall]
+        long bad = 0;
+        for (const char *map : MAPS) {
+            const World &w = scene(map);
+            for (auto [x, y] : face_end_povs(w, p == Precision::SEED))
+                for (int a = HALF_FOV; a < ANGLES; a += VIEW_W) {
+                    View v;
+                    run(p, w, x, y, a, &v, nullptr);
+                    for (int i = 0; i < VIEW_W; ++i) {
+                        double th = intended(p, w, a, i);
+                        Exact e = exact(w, x, y, th);
+                        const Slice &s = v.slice[i];
+                        bool on_line = e.style && (e.far_end || e.cross == (e.unit & ~(TEX - 1)));
+                        if (!on_line || s.style != e.style || (s.side == 1) != !e.x_wall) continue;
+                        int q = (std::sin(th) < 0) * 2 + ((std::cos(th) < 0) != (std::sin(th) < 0));
+                        ++(e.far_end ? far : start)[q][e.x_wall];
+                        if (s.texcol != exact_texcol(e, th) && bad++ < 5)
+                            ADD_FAILURE()
+                                << PRECISION_NAMES[(int)p] << " " << map << " /POV:" << x << "," << y << "," << a / 4.0
+                                << " col " << i << ": texcol " << (int)s.texcol << ", the "
+                                << (e.far_end ? "far end" : "start") << " of its face is " << exact_texcol(e, th);
+                    }
+                }
+        }
+        EXPECT_EQ(bad, 0) << PRECISION_NAMES[(int)p];
+        const char *name = PRECISION_NAMES[(int)p];
+        for (auto [q, xw] : {std::pair{2, 1}, {2, 0}}) // every variant: distance 0 at a corner
+            EXPECT_GE(far[q][xw], 100) << name << " far ends, quadrant " << q << (xw ? " X" : " Y");
+        if (p != Precision::SEED) continue;
+        for (auto [q, xw] : {std::pair{3, 1}, {1, 0}}) // the seed's diagonals, also far from the POV
+            EXPECT_GE(far[q][xw], 100) << name << " far ends, quadrant " << q << (xw ? " X" : " Y");
+        for (auto [q, xw] : {std::pair{0, 1}, {1, 1}, {0, 0}, {3, 0}})
+            EXPECT_GE(start[q][xw], 100) << name << " starts, quadrant " << q << (xw ? " X" : " Y");
+    }
+}

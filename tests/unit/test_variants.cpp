@@ -1,8 +1,9 @@
 // The precision variants (src/variants.h) on the hard cases of
 // tools/accuracy/hard_cases.h: every variant hits where the exact ray hits,
 // with the right style (or the other one of a tie at a grid corner), a
-// distance within 1 % or 1.5 units before the clamps, and no intermediate
-// outside 32 bits (checked.h counts them).  Also: View conventions shared
+// distance within 1 % or 1.5 units before the clamps, the exact texture
+// column on the exact ray's wall, and no intermediate outside 32 bits
+// (checked.h counts them).  Also: View conventions shared
 // with gen_view, and /P: parsing.
 #include <gtest/gtest.h>
 #include <sstream>
@@ -37,6 +38,22 @@ const HeightTables &heights()
     return *h;
 }
 
+// Column i's texture column, where it hits the exact ray's wall (style and
+// axis): the exact hit's, not modulo 64 (accuracy.h: column_error, and
+// within the variant's slack as the scene suite allows it).
+bool texcol_exact(Precision p, const World &w, int x, int y, int a, int i, const Slice &s, i32 raw)
+{
+    double th = intended(p, w, a, i);
+    Exact e = exact(w, x, y, th);
+    if (!e.style || s.style != e.style || (s.side == 1) != !e.x_wall) return true;
+    Tolerance tol = tolerance(p);
+    tol.rel = tol.units = 1e9; // the distance is checked on its own above
+    bool tie;
+    double pov_rad = a * M_PI / 720.0;
+    return column_error(tol, w, s, raw, e, th, pov_rad, tol.edge, &tie).empty() ||
+        (tol.slack > 0 && within_slack(tol, w, x, y, s, raw, th, e, pov_rad));
+}
+
 // Failures of one variant on one POV, as text (empty: all good).
 std::string check_pov(Precision p, const World &w, int x, int y, int a)
 {
@@ -52,6 +69,8 @@ std::string check_pov(Precision p, const World &w, int x, int y, int a)
         else if (!c.style_ok) out << " col " << i << ": style " << (int)v.slice[i].style;
         else if (c.exact_hit && c.dist_err > std::max(1.5, 0.01 * c.exact_perp))
             out << " col " << i << ": distance " << c.raw << " vs exact " << c.exact_perp;
+        else if (!texcol_exact(p, w, x, y, a, i, v.slice[i], raw[i]))
+            out << " col " << i << ": texcol " << (int)v.slice[i].texcol;
         if (!c.exact_hit && c.variant_hit) out << " col " << i << ": hit where the exact ray hits nothing";
         if (v.slice[i].distance < MIN_DISTANCE || v.slice[i].distance >= MAX_DISTANCE)
             out << " col " << i << ": unclamped";

@@ -11,6 +11,7 @@
 #include <vector>
 #include "base/checked.h"
 #include "base/scene.h"
+#include "exact_cast.h"
 #include "variants/variants.h"
 
 namespace acc {
@@ -64,63 +65,10 @@ inline double intended(Precision p, const World &w, int pov, int i)
 // The ideal pinhole camera's ray for column i (evenly spaced on the plane).
 inline double ideal(int pov, int i) { return pov * M_PI / 720.0 + std::atan((i - 119.5) / FOCAL); }
 
-struct Exact {
-    int style = 0;
-    bool x_wall = false;
-    double length = 0, cross = 0;
-    double other_length = -1; // the other axis's hit, if any (ties at corners)
-    int other_style = 0;
-};
-
-// Walls of constant x (x_axis) or y, as cast_reference.h but for any angle;
-// faces from the boundary maps, so the conventions are the engine's.  Tie
-// rule: a ray through a grid corner enters the cell it moves into; a ray
-// running along a line (no cross motion) takes the line's higher-index cell.
-inline Exact exact_axis(const World &w, double x, double y, double th, bool x_axis)
-{
-    double dx = std::cos(th), dy = std::sin(th);
-    double p = x_axis ? x : y, q = x_axis ? y : x, dp = x_axis ? dx : dy, dq = x_axis ? dy : dx;
-    Exact h;
-    if (std::fabs(dp) < 1e-12) return h;
-    int k = dp > 0 ? (int)std::floor(p / 64) + 1 : (int)std::floor(p / 64);
-    for (;; k += dp > 0 ? 1 : -1) {
-        if (k < 0 || k > 64) return h;
-        double t = (64.0 * k - p) / dp, Q = q + t * dq;
-        if (std::fabs(Q - std::round(Q)) < 1e-7) Q = std::round(Q);
-        if (Q < 0 || Q >= 4096) return h;
-        int line = (int)std::floor(Q / 64);
-        // Through a grid line (a corner, or along the line at t = 0) the ray
-        // enters the cell it moves into: toward negative cross, the lower one.
-        if (Q == 64.0 * line && dq < -1e-12 && --line < 0) return h;
-        u8 f = x_axis ? w.walls->xwall[line * 64 + k] : w.walls->ywall[k * 64 + line];
-        if (!f) continue;
-        if (f == EDGE) return h;
-        h.style = f;
-        h.x_wall = x_axis;
-        h.length = std::fabs(t);
-        h.cross = Q;
-        return h;
-    }
-}
-
-inline Exact exact(const World &w, double x, double y, double th)
-{
-    Exact hx = exact_axis(w, x, y, th, true), hy = exact_axis(w, x, y, th, false);
-    bool rx = hx.style && (!hy.style || !(hy.length < hx.length));
-    Exact r = rx ? hx : hy;
-    const Exact &o = rx ? hy : hx;
-    if (o.style && r.style) r.other_length = o.length, r.other_style = o.style;
-    return r;
-}
-
-inline int texcol_of(const Exact &e, double th)
-{
-    int col = (int)std::floor(e.cross) & 63;
-    bool rev = e.x_wall ? !(std::cos(th) > 0) : std::sin(th) > 0;
-    return rev ? 63 - col : col;
-}
-
-inline int circular(int a, int b) { return std::min((a - b + 64) % 64, (b - a + 64) % 64); }
+// The exact hit of the ray at th (exact_cast.h: one reference, one set of
+// grid-line rules for every test and tool).
+using Exact = ExactHit;
+inline Exact exact(const World &w, double x, double y, double th) { return exact_cast(w.cells.data(), x, y, th); }
 
 // One column compared with the exact hit of the ray it means to cast.
 struct ColumnCheck {
@@ -159,7 +107,7 @@ inline ColumnCheck check_column(Precision p, const World &w, int x, int y, int p
     ex = ex < MIN_DISTANCE ? MIN_DISTANCE : ex >= MAX_DISTANCE ? MAX_DISTANCE - 1 : ex;
     c.clamped_err = std::fabs((double)col.distance - ex);
     c.height_err = std::abs(ht.height[col.distance] - ht.height[ex]);
-    if (c.strict_style) c.tex_err = circular(col.texcol, texcol_of(e, th));
+    if (c.strict_style) c.tex_err = std::abs(col.texcol - exact_texcol(e, th));
     return c;
 }
 
@@ -167,27 +115,30 @@ inline ColumnCheck check_column(Precision p, const World &w, int x, int y, int p
 // the exact ray hits and nothing where it hits nothing, the same wall (style
 // and axis) or the other one of a tie (the other axis's hit as long, within
 // tie_rel * length + tie_units), the distance before the clamps within
-// max(units, rel * exact) and the texture column within texcol (circular),
+// max(units, rel * exact) and the exact texture column (column_ok: not
+// modulo 64, so 0 for 63 at a face's end is wrong; only where the exact hit
+// lies within `edge` units of a texel edge inside its face, as far as the
+// variant's cross coordinate is known, the texel across it counts too),
 // against the exact hit of the ray it means to cast -- or, for a variant
 // whose ray direction is only known to `slack` (its arithmetic's angular
 // error, radians, plus slack_units sideways at the hit), of a ray within
 // that slack either side: near a grid corner or along a grazed face the hit
 // changes faster than the variant can aim.  The seed has no slack and only
 // true ties: its rays are the table angles and its 16.16 walk is exact to
-// ~1e-5.
+// 1e-3 units (64 * tan rounded to 2^-16, up to 64 steps).
 struct Tolerance {
     double rel, units;
-    int texcol;
+    double edge;
     double tie_rel, tie_units;
     double slack, slack_units;
 };
 inline Tolerance tolerance(Precision p)
 {
     switch (p) {
-    case Precision::SEED: return {0.01, 1.5, 1, 2e-5, 0.02, 0, 0};
-    case Precision::FINE: return {0.01, 1.5, 1, 1e-3, 0.5, 1e-6, 0.002}; // 12.20 tan: 2^-21
-    case Precision::DDA: return {0.01, 1.5, 1, 1e-3, 0.5, 4e-5, 0.01};   // 16.16 direction: 2^-16
-    default: return {0.01, 1.5, 1, 1e-3, 0.5, 1e-9, 1e-6};               // double
+    case Precision::SEED: return {0.01, 1.5, 1e-3, 2e-5, 0.02, 0, 0};
+    case Precision::FINE: return {0.01, 1.5, 0.002, 1e-3, 0.5, 1e-6, 0.002}; // 12.20 tan: 2^-21
+    case Precision::DDA: return {0.01, 1.5, 0.01, 1e-3, 0.5, 4e-5, 0.01};    // 16.16 direction: 2^-16
+    default: return {0.01, 1.5, 1e-6, 1e-3, 0.5, 1e-9, 1e-6};                // double
     }
 }
 
@@ -200,9 +151,10 @@ struct Tally {
 };
 
 // Column i (slice s, raw distance) against the exact hit e of ray th: "" or
-// what is wrong.  *tie: it is the other wall of a tie.
+// what is wrong.  *tie: it is the other wall of a tie.  edge: how near a
+// texel edge (units) the next texel on the face counts (exact_column_ok).
 inline std::string column_error(const Tolerance &tol, const World &w, const Slice &s, i32 raw, const Exact &e,
-                                double th, double pov_rad, bool *tie_used)
+                                double th, double pov_rad, double edge, bool *tie_used)
 {
     std::ostringstream out;
     if (!e.style) {
@@ -223,15 +175,18 @@ inline std::string column_error(const Tolerance &tol, const World &w, const Slic
             << (e.x_wall ? " X" : " Y") << " at " << perp;
     else if (std::fabs(raw - perp) > std::max(tol.units, tol.rel * perp))
         out << "distance " << raw << " vs exact " << perp;
-    else if (same && circular(s.texcol, texcol_of(e, th)) > tol.texcol)
-        out << "texcol " << (int)s.texcol << " vs exact " << texcol_of(e, th);
+    else if (same && !exact_column_ok(s.texcol, e, th, edge))
+        out << "texcol " << (int)s.texcol << " vs exact " << exact_texcol(e, th);
     (void)w;
     return out.str();
 }
 
 // Whether the column is the exact hit of some ray within the variant's slack
-// of th: 16 rays across it, the column equal to one of them, or on the wall
-// two neighbours hit with its distance and texture column between theirs.
+// of th: 16 rays across it, the column equal to one of them (its texture
+// column that ray's or the next one on the same face, never wrapped: a ray
+// it cannot aim better than that may have passed a corner between two of
+// them), or on the wall two neighbours hit with its distance and texture
+// column between theirs.
 inline bool within_slack(const Tolerance &tol, const World &w, int x, int y, const Slice &s, i32 raw, double th,
                          const Exact &e, double pov_rad)
 {
@@ -243,16 +198,14 @@ inline bool within_slack(const Tolerance &tol, const World &w, int x, int y, con
         double t = th - d + 2 * d * n / N;
         Exact r = exact(w, x, y, t);
         bool tie;
-        if (column_error(tol, w, s, raw, r, t, pov_rad, &tie).empty()) return true;
+        if (column_error(tol, w, s, raw, r, t, pov_rad, 1 + tol.edge, &tie).empty()) return true;
         if (n && r.style && r.style == prev.style && r.x_wall == prev.x_wall && s.style == r.style &&
             (s.side == 1) == !r.x_wall) {
             double p0 = prev.length * std::cos(prev_th - pov_rad), p1 = r.length * std::cos(t - pov_rad);
             bool dist = raw >= std::min(p0, p1) - tol.units && raw <= std::max(p0, p1) + tol.units;
-            bool rev = r.x_wall ? !(std::cos(t) > 0) : std::sin(t) > 0;
-            int want = rev ? TEX - 1 - s.texcol : s.texcol;
+            int want = exact_reversed(r.x_wall, t) ? TEX - 1 - s.texcol : s.texcol;
             bool col = false;
-            for (int c = (int)std::floor(std::min(prev.cross, r.cross)) - tol.texcol;
-                 !col && c <= (int)std::floor(std::max(prev.cross, r.cross)) + tol.texcol; ++c)
+            for (int c = std::min(prev.unit, r.unit); !col && c <= std::max(prev.unit, r.unit); ++c)
                 col = (c & (TEX - 1)) == want;
             if (dist && col) return true;
         }
@@ -279,7 +232,7 @@ inline std::string check_view(Precision p, const World &w, int x, int y, int a, 
         const Slice &s = v.slice[i];
         t->hits += e.style && s.style;
         bool tie = false;
-        std::string err = column_error(tol, w, s, raw[i], e, th, pov_rad, &tie);
+        std::string err = column_error(tol, w, s, raw[i], e, th, pov_rad, tol.edge, &tie);
         if (!err.empty() && tol.slack > 0 && within_slack(tol, w, x, y, s, raw[i], th, e, pov_rad))
             err.clear(), ++t->slack;
         t->ties += tie;
