@@ -31,7 +31,7 @@ struct ExactHit {
     double length = 0; // along the ray
     double cross = 0;  // the hit's coordinate along the wall
     int unit = 0;      // the world unit along the wall whose texel it shows: floor(cross), or one less at a face's end
-    bool far_end = false; // exactly at its face's far end (on the line, reached toward smaller cross)
+    bool far_end = false;     // exactly at its face's far end (on the line, reached toward smaller cross)
     double other_length = -1; // the other axis's hit, if any (ties at grid corners)
     int other_style = 0;
 };
@@ -103,7 +103,7 @@ inline bool exact_column_ok(int texcol, const ExactHit &h, double th, double edg
 {
     if (texcol == exact_texcol(h, th)) return true;
     int unit = exact_reversed(h.x_wall, th) ? TEX - 1 - texcol : texcol; // along this face
-    double along = h.cross - (h.unit & ~(TEX - 1));                       // 0..64 on it
+    double along = h.cross - (h.unit & ~(TEX - 1));                      // 0..64 on it
     return along >= unit - edge && along <= unit + 1 + edge;
 }
 
