@@ -4,7 +4,7 @@
 // (tests/emu/observed.js writes one per test run) becomes a row of the
 // summary and a table of its cases, written between the ATTACK TABLE
 // markers of DOC.  Nothing in the table is typed by hand: run the tests
-// (ctest -R 'emu_(badinput|badpcx|badargs|hostile|ctrlbreak|reserve|fault|critical)'),
+// (ctest -R 'emu_(badinput|badpcx|badargs|hostile|ctrlbreak|reserve|fault|critical|names|replace)'),
 // then this.
 "use strict";
 const fs = require("fs");
