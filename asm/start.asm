@@ -195,7 +195,7 @@ PROC    dispatch NEAR
         jnz     short @@fault
         mov     bx,cx                   ; chain_to = fault_old[vector]
         shl     bx,2                    ;   (4 bytes a vector)
-        mov     eax,[cs:fault_old+bx]
+        mov     eax,[fault_old+bx]      ;   (ds = DGROUP still)
         mov     [cs:chain_to],eax
         pop     es                      ; the registers as they were
         pop     ds
@@ -267,16 +267,16 @@ ENDP    end_in_service
 PROC    asm_fault_install
         USES    ebx, esi, edi, es
         mov     si,fault_list           ; si = {vector, entry} pairs
-@@next: mov     al,[cs:si]              ; al = vector (FFh: the end)
+@@next: mov     al,[si]                 ; al = vector (FFh: the end)
         cmp     al,0FFh
         je      short @@done
         mov     ah,35h                  ; es:bx = its handler now
         int     21h
         movzx   di,al                   ; fault_old[vector] = es:bx
         shl     di,2
-        mov     [word cs:fault_old+di],bx
-        mov     [word cs:fault_old+di+2],es
-        mov     dx,[cs:si+1]            ; ds:dx = the entry
+        mov     [word fault_old+di],bx
+        mov     [word fault_old+di+2],es
+        mov     dx,[si+1]               ; ds:dx = the entry
         push    ds
         push    cs
         pop     ds
@@ -292,24 +292,43 @@ ENDP    asm_fault_install
 PROC    asm_fault_restore
         USES    esi, edi
         mov     si,fault_list           ; si = {vector, entry} pairs
-@@next: mov     al,[cs:si]              ; al = vector (FFh: the end)
+@@next: mov     al,[si]                 ; al = vector (FFh: the end)
         cmp     al,0FFh
         je      short @@done
         movzx   di,al                   ; di = 4 * vector
         shl     di,2
-        cmp     [dword cs:fault_old+di],0 ; never hooked, or given back?
+        cmp     [dword fault_old+di],0  ; never hooked, or given back?
         je      short @@skip
         push    ds
-        lds     dx,[cs:fault_old+di]    ; ds:dx = the old handler
+        lds     dx,[fault_old+di]       ; ds:dx = the old handler
         mov     ah,25h                  ; int 21h/25h: set the vector
         int     21h
         pop     ds
-        mov     [dword cs:fault_old+di],0 ; given back once
+        mov     [dword fault_old+di],0  ; given back once
 @@skip: add     si,3                    ; the next pair
         jmp     short @@next
 @@done: RET
 ENDP    asm_fault_restore
 
+chain_to        dd 0                    ; the old handler being chained to
+dispatch_esp    dd 0                    ; the interrupted ss:esp in dispatch
+dispatch_ss     dw 0
+
+; [[noreturn]] void asm_exit(int code)  -- after plat::die closed services
+PROC    asm_exit code:dword
+        mov     eax,[code]              ; al = code
+        mov     ah,4Ch                  ; int 21h/4Ch: exit(al)
+        int     21h                     ; exit(al)
+ENDP    asm_exit
+
+dgroup_seg dw   0                       ; DGROUP paragraph, for ISRs
+
+        DATASEG
+psp_seg dw      0                       ; the program's PSP
+asm_crit_code db 0FFh                   ; the last int 24h's error code (FFh: none)
+msg386  db      'RAYCASTR needs a 386 or better.', 13, 10, '$'
+
+; (in DGROUP: the code segment is full)
 fault_list      db 00h                  ; {vector, entry}, FFh at the end
                 dw asm_divide_isr
                 db 01h
@@ -328,23 +347,6 @@ fault_list      db 00h                  ; {vector, entry}, FFh at the end
                 dw asm_gp_isr
                 db 0FFh
 fault_old       dd 0Eh dup (0)          ; the old handler of vectors 0..0Dh
-chain_to        dd 0                    ; the old handler being chained to
-dispatch_esp    dd 0                    ; the interrupted ss:esp in dispatch
-dispatch_ss     dw 0
-
-; [[noreturn]] void asm_exit(int code)  -- after plat::die closed services
-PROC    asm_exit code:dword
-        mov     eax,[code]              ; al = code
-        mov     ah,4Ch                  ; int 21h/4Ch: exit(al)
-        int     21h                     ; exit(al)
-ENDP    asm_exit
-
-dgroup_seg dw   0                       ; DGROUP paragraph, for ISRs
-
-        DATASEG
-psp_seg dw      0                       ; the program's PSP
-asm_crit_code db 0FFh                   ; the last int 24h's error code (FFh: none)
-msg386  db      'RAYCASTR needs a 386 or better.', 13, 10, '$'
 
         UDATASEG
 fault_code      db FAULT_CODE_LEN dup (?) ; the bytes at the interrupted cs:ip
