@@ -15,7 +15,9 @@ WallHit hit_test(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 a
 
 // Moves along `angle` by one step, sliding along the wall in the way as the
 // seed's EventLoop does: an X wall drops the x component if the y direction
-// is free, a Y wall drops the y component if the x direction is free.
+// is free, a Y wall drops the y component if the x direction is free.  The
+// map's open edge is a wall too: a component that would leave the map is
+// dropped and the other kept.
 static void step(Pov *p, i32 angle, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
 {
     i32 x = p->x >> 16, y = p->y >> 16;
@@ -32,16 +34,36 @@ static void step(Pov *p, i32 angle, const WallMaps *w, const u8 *cells, const Tr
     }
     if (hit != NO_WALL) return;
     fix16_16 nx = p->x + dx, ny = p->y + dy;
-    if ((u32)(nx >> 16) >= (u32)WORLD || (u32)(ny >> 16) >= (u32)WORLD) return; // nor off the map
-    if (cell_at(cells, nx >> 16, ny >> 16)) return;                             // never into a wall
+    if ((u32)(nx >> 16) >= (u32)WORLD) nx = p->x; // slide along the edge
+    if ((u32)(ny >> 16) >= (u32)WORLD) ny = p->y;
+    if (cell_at(cells, nx >> 16, ny >> 16)) return; // never into a wall
     p->x = nx;
     p->y = ny;
 }
 
-void move_tick(Pov *p, u8 input, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
+// Each walking key and its direction from the view's angle.
+struct Walk {
+    u8 key;
+    i16 turn;
+};
+constexpr Walk WALKS[] = {{IN_UP, 0}, {IN_DOWN, ANGLE_180}, {IN_STRAFE_L, ANGLE_270}, {IN_STRAFE_R, ANGLE_90}};
+
+static void move_once(Pov *p, u8 input, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
 {
     if (input & IN_LEFT) p->angle = wrap(p->angle - TURN_PER_TICK);
     if (input & IN_RIGHT) p->angle = wrap(p->angle + TURN_PER_TICK);
-    if (input & IN_UP) step(p, p->angle, w, cells, t);
-    if (input & IN_DOWN) step(p, wrap(p->angle + ANGLE_180), w, cells, t);
+    for (const Walk &k : WALKS)
+        if (input & k.key) step(p, wrap(p->angle + k.turn), w, cells, t);
+}
+
+void move_tick(Pov *p, u8 input, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
+{
+    move_once(p, input, w, cells, t);
+    if (input & IN_RUN) move_once(p, input, w, cells, t); // two steps, each tested against the walls
+}
+
+void turn_by(Pov *p, i32 by)
+{
+    i32 a = (p->angle + by) % ANGLES;
+    p->angle = a < 0 ? a + ANGLES : a;
 }

@@ -1,6 +1,6 @@
-// move.h -- the POV and how the arrow keys move it: the seed's HitTest and
-// wall sliding, applied once per timer tick so speed does not depend on the
-// frame rate.
+// move.h -- the POV and how the keys move it: the seed's HitTest and wall
+// sliding, applied once per timer tick so speed does not depend on the frame
+// rate; the mouse's turn once per frame.
 #pragma once
 #include "render/cast.h"
 
@@ -9,8 +9,10 @@ struct Pov {
     i32 angle;     // engine units, 0..1439
 };
 
-// Keys held during a tick.
-enum : u8 { IN_UP = 1, IN_DOWN = 2, IN_LEFT = 4, IN_RIGHT = 8 };
+// Keys held during a tick: walk, turn, strafe (sideways, the view's angle
+// kept), run (every step and turn twice).
+enum : u8 { IN_UP = 1, IN_DOWN = 2, IN_LEFT = 4, IN_RIGHT = 8, IN_STRAFE_L = 16, IN_STRAFE_R = 32, IN_RUN = 64 };
+constexpr u8 IN_ALL = 127;
 
 constexpr i32 MOVE_PER_TICK = 10;      // world units (about 2.8 cells/s)
 constexpr i32 TURN_PER_TICK = 5 * DEG; // 5 degrees (91 degrees/s)
@@ -22,5 +24,8 @@ enum WallHit { NO_WALL, X_WALL, Y_WALL };
 // closer than CHECK_DIST.
 WallHit hit_test(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle);
 
-// One tick of input.  The POV never ends inside a solid cell.
+// One tick of input.  The POV never ends inside a solid cell or off the map.
 void move_tick(Pov *p, u8 input, const WallMaps *w, const u8 *cells, const TrigTables AUX *t);
+
+// The mouse's turn: `by` engine units (negative: left), once per frame.
+void turn_by(Pov *p, i32 by);

@@ -64,3 +64,52 @@ TEST(Move, TurnsFiveDegreesPerTickAndWraps)
     tick(w, &p, IN_RIGHT);
     EXPECT_EQ(p.angle, TURN_PER_TICK);
 }
+
+// The open map edge is a wall to slide along: from (3900, 2590) in the hard
+// cases, east to the edge, then at 295 degrees (north-east) the POV must go
+// north along the edge, not stop at x = 4094.
+TEST(Move, SlidesAlongTheOpenMapEdge)
+{
+    World w("HARD.SCN");
+    Pov p{3900 << 16, 2590 << 16, 0};
+    for (int t = 0; t < 40; ++t) tick(w, &p, IN_UP);
+    int x = p.x >> 16;
+    EXPECT_GT(x, WORLD - 1 - MOVE_PER_TICK) << "at the east edge";
+    p.angle = 295 * DEG;
+    int y0 = p.y >> 16;
+    for (int t = 0; t < 20; ++t) tick(w, &p, IN_UP);
+    EXPECT_LT(p.y >> 16, y0 - 20 * MOVE_PER_TICK / 2) << "slid north along the edge";
+    EXPECT_GE(p.x >> 16, x) << "and stayed at the edge, on the map";
+    EXPECT_LT(p.x >> 16, WORLD);
+}
+
+TEST(Move, StrafesSidewaysKeepingTheAngle)
+{
+    World w("FIG1.SCN");
+    Pov p{96 << 16, 160 << 16, 0}; // facing east: strafing right goes south
+    for (int t = 0; t < 5; ++t) tick(w, &p, IN_STRAFE_R);
+    EXPECT_EQ(p.x >> 16, 96);
+    EXPECT_EQ(p.y >> 16, 160 + 5 * MOVE_PER_TICK);
+    for (int t = 0; t < 5; ++t) tick(w, &p, IN_STRAFE_L);
+    EXPECT_EQ(p.y >> 16, 160);
+    EXPECT_EQ(p.angle, 0);
+}
+
+TEST(Move, RunningStepsAndTurnsTwice)
+{
+    World w("FIG1.SCN");
+    Pov p{96 << 16, 96 << 16, 0};
+    for (int t = 0; t < 5; ++t) tick(w, &p, IN_UP | IN_RUN);
+    EXPECT_EQ(p.x >> 16, 96 + 10 * MOVE_PER_TICK);
+    tick(w, &p, IN_RIGHT | IN_RUN);
+    EXPECT_EQ(p.angle, 2 * TURN_PER_TICK);
+}
+
+TEST(Move, MouseTurnWrapsBothWays)
+{
+    Pov p{0, 0, 10};
+    turn_by(&p, -30);
+    EXPECT_EQ(p.angle, ANGLES - 20);
+    turn_by(&p, ANGLE_180 + 40);
+    EXPECT_EQ(p.angle, ANGLE_180 + 20);
+}
