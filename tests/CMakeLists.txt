@@ -12,7 +12,7 @@ target_compile_definitions(pcx_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
 gtest_discover_tests(pcx_tests)
 
 # The engine core: tables, casts against an exact reference, drawing, movement.
-add_executable(engine_tests unit/test_tables.cpp unit/test_cast.cpp unit/test_move.cpp)
+add_executable(engine_tests unit/test_tables.cpp unit/test_cast.cpp unit/test_move.cpp unit/test_replay.cpp)
 target_link_libraries(engine_tests rc_core GTest::gtest_main)
 target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(engine_tests)

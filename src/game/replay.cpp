@@ -19,14 +19,16 @@ constexpr Leg BENCH_PATH[] = {
     {IN_DOWN, 20},                         // back off
     {IN_RIGHT, 72},                        // a full turn on the spot
 };
-constexpr u8 MAGIC[4] = {'R', 'C', 'R', 'D'};
+constexpr u8 MAGIC[4] = {'R', 'C', 'R', '2'};
+constexpr u8 MAGIC_V1[4] = {'R', 'C', 'R', 'D'};
+constexpr u8 V1_HELD = IN_UP | IN_DOWN | IN_LEFT | IN_RIGHT;
 } // namespace
 
 bool bench_input(u32 frame, FrameInput *in)
 {
     for (const Leg &leg : BENCH_PATH) {
         if (frame < leg.frames) {
-            *in = FrameInput{leg.held, 1, 0};
+            *in = FrameInput{leg.held, 1, 0, 0};
             return true;
         }
         frame -= leg.frames;
@@ -57,6 +59,7 @@ void Recorder::put(const FrameInput &in)
     out_.put(in.held);
     out_.put(in.ticks);
     out_.put(in.presses);
+    out_.put16((u16)in.turn);
 }
 
 bool Player::get32(u32 *v)
@@ -74,8 +77,12 @@ const char *Player::open(const char *name, Pov *start, i32 *height_scale)
 {
     i32 err = in_.open(name);
     if (err) return file_error_text(err);
-    for (u8 b : MAGIC)
-        if (in_.get() != b) return "not a RAYCASTR recording";
+    u8 magic[4];
+    for (u8 &b : magic) b = (u8)in_.get();
+    bool v2 = true, v1 = true;
+    for (int i = 0; i < 4; ++i) v2 = v2 && magic[i] == MAGIC[i], v1 = v1 && magic[i] == MAGIC_V1[i];
+    if (!v1 && !v2) return "not a RAYCASTR recording";
+    v1_ = v1;
     u32 x, y, a, hs;
     if (!get32(&x) || !get32(&y) || !get32(&a) || !get32(&hs)) return "truncated recording";
     if ((x >> 16) >= (u32)WORLD || (y >> 16) >= (u32)WORLD || a >= (u32)ANGLES) return "start outside the map";
@@ -89,6 +96,8 @@ bool Player::next(FrameInput *in)
 {
     int held = in_.get(), ticks = in_.get(), presses = in_.get();
     if (presses < 0) return false;
-    *in = FrameInput{(u8)(held & 15), (u8)ticks, (u8)presses};
+    int lo = v1_ ? 0 : in_.get(), hi = v1_ ? 0 : in_.get();
+    if (hi < 0) return false; // a frame cut short
+    *in = FrameInput{(u8)(held & (v1_ ? V1_HELD : IN_ALL)), (u8)ticks, (u8)presses, (i16)(u16)(lo | hi << 8)};
     return true;
 }
