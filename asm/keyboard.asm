@@ -4,13 +4,15 @@
 ; until plat::key_hit() reads it (a tap shorter than a frame is not lost).
 ; i = scancode & 7Fh, or'ed with 80h when the code followed an E0 prefix
 ; (grey arrows, right Ctrl ...).  E1 sequences (Pause: E1 1D 45 E1 9D C5)
-; are swallowed whole, their second E1 too.  The
+; are swallowed whole, their second E1 too; the first marks Pause pressed in
+; kb_hit[KEY_PAUSE] (keys.h).  The
 ; BIOS handler is never chained, so its type-ahead buffer never fills and
 ; never beeps.  Ctrl+Break and Ctrl+C set kb_break; so do int 1Bh (BIOS)
 ; and int 23h (DOS), which simply return.
         INCLUDE "tasm.inc"
         IDEAL
         P386
+        INCLUDE "layout.inc"            ; KEY_PAUSE
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
         PUBLIC  kb_state, kb_hit, kb_break
@@ -55,6 +57,7 @@ PROC    kb_isr NEAR
 @@e0:   mov     [byte kb_prefix],80h    ; next code is an E0 key
         jmp     short @@eoi
 @@e1:   mov     [byte kb_skip],5        ; E1 1D 45 E1 9D C5: drop the rest
+        mov     [byte kb_hit+KEY_PAUSE],1 ; kb_hit[KEY_PAUSE] = 1 until read
         jmp     short @@eoi
 @@skip: dec     [byte kb_skip]          ; --skip
 @@eoi:  mov     al,20h                  ; non-specific EOI to the master PIC

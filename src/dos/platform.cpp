@@ -32,7 +32,7 @@ i32 failed(u16 ax)
     return code == 0 || code == 2 || code == 0x0A ? -(i32)(19 + code) : ERR_CRITICAL;
 }
 
-bool video_is_open, input_is_open, timer_is_open;
+bool video_is_open, input_is_open, timer_is_open, mouse_is_open;
 u8 saved_mode;
 
 void outb(u16 port, u8 v) { __asm__ volatile("outb %0, %1" : : "a"(v), "Nd"(port)); }
@@ -440,6 +440,52 @@ void timer_close()
 }
 
 u32 ticks() { return timer_ticks; }
+
+namespace {
+// int 33h function `ax`; returns ax, *cx the horizontal count.  Drivers keep
+// no promise about the other registers: all but DS are taken as clobbered.
+u16 mouse_call(u16 ax, u16 *cx)
+{
+    u16 c;
+    __asm__ volatile("pushl %%ebp\n\tint $0x33\n\tpopl %%ebp"
+                     : "+a"(ax), "=c"(c)
+                     :
+                     : "ebx", "edx", "esi", "edi", "memory", "cc");
+    *cx = c;
+    return ax;
+}
+
+// The first byte of the handler a vector points to (an IRET: no driver).
+u8 far_byte(Vec v)
+{
+    u8 b;
+    __asm__ volatile("pushw %%es\n\tmovw %1, %%es\n\tmovb %%es:(%2), %0\n\tpopw %%es"
+                     : "=q"(b)
+                     : "r"(v.seg), "b"(v.off)
+                     : "memory");
+    return b;
+}
+} // namespace
+
+// Reset (function 0) answers FFFFh when a driver is there; a null vector or
+// one to an IRET (DOS's default) means none, and is never called.
+bool mouse_open()
+{
+    constexpr u8 IRET = 0xCF;
+    Vec v = get_vector(0x33);
+    u16 cx;
+    mouse_is_open = (v.seg || v.off) && far_byte(v) != IRET && mouse_call(0x0000, &cx) == 0xFFFF;
+    if (mouse_is_open) mouse_motion(); // the counts start now
+    return mouse_is_open;
+}
+
+// Function 0Bh: the motion counters since the last call, in mickeys.
+i32 mouse_motion()
+{
+    u16 cx = 0;
+    if (mouse_is_open) mouse_call(0x000B, &cx);
+    return (i16)cx;
+}
 u32 clock() { return asm_pit_clock(); }
 
 // ---- the machine ------------------------------------------------------------

@@ -2,6 +2,7 @@
 #include "render/routines.h"
 #include "dos/asm.h"
 #include "dos/scale.h"
+#include "game/keys.h"
 #include "platform.h"
 #include "render/present.h"
 

@@ -68,7 +68,7 @@ void start_video()
     show_palette(nullptr); // black while the first screen is drawn
 }
 
-// /SHOT and /VIEW: one frame at the POV, written out, then exit.
+// /SHOT, /MAP and /VIEW: one frame at the POV, written out, then exit.
 int batch(Engine *e, const Options &o)
 {
     start_video();
@@ -78,6 +78,13 @@ int batch(Engine *e, const Options &o)
     Text t;
     const char *why = o.shot ? save_screen_pcx(e, o.shot) : nullptr;
     if (why) quit(t.str("RAYCASTR: ").str(o.shot).str(": ").str(why), EXIT_WRITE);
+    if (o.map) {
+        engine_overhead(e, true);
+        render_frame(e);
+        present_frame(e);
+        if ((why = save_screen_pcx(e, o.map)) != nullptr)
+            quit(t.str("RAYCASTR: ").str(o.map).str(": ").str(why), EXIT_WRITE);
+    }
     if (o.view && !write_view_text(e, o.view))
         quit(t.str("RAYCASTR: ").str(o.view).str(": cannot be written"), EXIT_WRITE);
     plat::video_close();
@@ -102,22 +109,41 @@ int selftest(Engine *e)
     return r.mismatches ? 1 : 0;
 }
 
+// Arrows walk and turn (Alt+LEFT/RIGHT strafe instead, as Wolfenstein 3-D),
+// `,` and `.` strafe, Shift runs.  Shift is the real Shift keys' codes: the
+// grey arrows' fake shifts come after E0.
 u8 held_input()
 {
     auto held = [](u8 k) { return plat::key_down(k) || plat::key_down(k | key::E0); };
-    return (u8)((held(key::UP) ? IN_UP : 0) | (held(key::DOWN) ? IN_DOWN : 0) | (held(key::LEFT) ? IN_LEFT : 0) |
-                (held(key::RIGHT) ? IN_RIGHT : 0));
+    bool alt = held(key::ALT);
+    u8 in = 0;
+    if (held(key::UP)) in |= IN_UP;
+    if (held(key::DOWN)) in |= IN_DOWN;
+    if (held(key::LEFT)) in |= alt ? IN_STRAFE_L : IN_LEFT;
+    if (held(key::RIGHT)) in |= alt ? IN_STRAFE_R : IN_RIGHT;
+    if (plat::key_down(key::COMMA)) in |= IN_STRAFE_L;
+    if (plat::key_down(key::PERIOD)) in |= IN_STRAFE_R;
+    if (plat::key_down(key::LSHIFT) || plat::key_down(key::RSHIFT)) in |= IN_RUN;
+    return in;
 }
 
-// This frame's input from the keyboard and the timer.
+// The mouse's turn: one engine unit (1/4 degree) a mickey, at most half a
+// turn a frame.
+i16 mouse_turn()
+{
+    i32 m = plat::mouse_motion();
+    return (i16)(m > ANGLE_180 ? ANGLE_180 : m < -ANGLE_180 ? -ANGLE_180 : m);
+}
+
+// This frame's input from the keyboard, the mouse and the timer.
 FrameInput live_input(u32 *last_tick)
 {
     u32 now = plat::ticks(), dt = now - *last_tick;
     *last_tick = now;
     u8 presses = (u8)((plat::key_hit(key::PLUS) || plat::key_hit(key::KP_PLUS) ? PRESS_PLUS : 0) |
                       (plat::key_hit(key::MINUS) || plat::key_hit(key::KP_MINUS) ? PRESS_MINUS : 0) |
-                      (plat::key_hit(key::F12) ? PRESS_SHOT : 0));
-    return FrameInput{held_input(), (u8)(dt > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : dt), presses};
+                      (plat::key_hit(key::F12) ? PRESS_SHOT : 0) | (plat::key_hit(key::TAB) ? PRESS_MAP : 0));
+    return FrameInput{held_input(), (u8)(dt > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : dt), presses, mouse_turn()};
 }
 
 // + and - change the wall height as in the seed, rebuilding the tables.
@@ -133,6 +159,7 @@ void change_height(Engine *e, u8 presses)
 void move(Engine *e, const FrameInput &in)
 {
     plat::bind_aux(e->trig);
+    turn_by(&e->pov, in.turn);
     u32 ticks = in.ticks > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : in.ticks;
     for (u32 i = 0; i < ticks; ++i)
         move_tick(&e->pov, in.held, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
@@ -219,6 +246,29 @@ struct Session {
     }
 };
 
+// Whether a key but ESC was pressed since last asked (ESC's hit is left to
+// the frame loop).
+bool any_key_hit()
+{
+    bool hit = false;
+    for (u32 k = 0; k < 256; ++k) hit = (k != key::ESC && plat::key_hit((u8)k)) || hit;
+    return hit;
+}
+
+// Pause: nothing moves, is drawn or is timed until a key is pressed (Pause
+// again or any other; ESC then ends the walk as always).  Returns the ticks
+// it lasted; the mouse's motion meanwhile is dropped.
+u32 pause(Session *s)
+{
+    u32 from = plat::ticks();
+    any_key_hit(); // old hits (the arrows are read as held, their hits never)
+    while (!any_key_hit() && !plat::key_down(key::ESC)) poll_break();
+    plat::mouse_motion();
+    u32 paused = plat::ticks() - from;
+    s->last_tick += paused; // the pause is no movement
+    return paused;
+}
+
 // The seed's EventLoop: input, movement, one frame, until ESC (or the end
 // of the recording, the benchmark path, or /FRAMES).  Every blit but
 // /BENCH's (without /VSYNC) starts in a vertical retrace, so no frame on
@@ -226,6 +276,7 @@ struct Session {
 Stats event_loop(Engine *e, Session *s)
 {
     plat::input_open();
+    plat::mouse_open();
     s->last_tick = plat::ticks();
     render_frame(e);
     present_screen(e);
@@ -240,6 +291,7 @@ Stats event_loop(Engine *e, Session *s)
         poll_break();
         move(e, in);
         change_height(e, in.presses);
+        if (in.presses & PRESS_MAP) engine_overhead(e, !e->overhead);
         s->game_ticks += in.ticks;
         e->face = (int)(s->game_ticks / FACE_TICKS % FACE_FRAMES);
         render_frame(e);
@@ -253,8 +305,9 @@ Stats event_loop(Engine *e, Session *s)
             save_or_quit(e, name);
         }
         s->logged(st.frames, e->pov);
+        if (plat::key_hit(key::PAUSE)) st.paused += pause(s);
     }
-    st.ticks = plat::ticks() - start;
+    st.ticks = plat::ticks() - start - st.paused;
     st.memory_end_kb = plat::free_kb();
     s->close();
     return st;
@@ -282,7 +335,7 @@ static int run(int argc, const char **argv)
         return 0;
     }
     const char *scene = o.scene ? o.scene : DEFAULT_SCENE;
-    bool batch_mode = o.shot || o.view || o.selftest;
+    bool batch_mode = o.shot || o.map || o.view || o.selftest;
     if (!batch_mode) { // at once: the rest takes a second
         say("RAYCASTR " RAYCASTR_VERSION ": ");
         say(scene);

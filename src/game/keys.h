@@ -1,10 +1,13 @@
 // keys.h -- key indices of the key-state table filled by the int 9 handler.
 // Index = scancode & 7Fh, plus 80h when the code came after an E0 prefix,
 // so the grey arrows (E0 48h ...) and the keypad arrows (48h ...) differ.
+// Pause has no make code of its own (E1 1D 45 E1 9D C5): the handler marks
+// it pressed under PAUSE, E0 45, a code no key sends.
 #pragma once
 #include "base/types.h"
 
 namespace key {
-constexpr u8 ESC = 0x01, MINUS = 0x0C, PLUS = 0x0D, CTRL = 0x1D, KP_MINUS = 0x4A, KP_PLUS = 0x4E, F12 = 0x58, UP = 0x48,
-             LEFT = 0x4B, RIGHT = 0x4D, DOWN = 0x50, E0 = 0x80;
+constexpr u8 ESC = 0x01, MINUS = 0x0C, PLUS = 0x0D, TAB = 0x0F, CTRL = 0x1D, LSHIFT = 0x2A, COMMA = 0x33, PERIOD = 0x34,
+             RSHIFT = 0x36, ALT = 0x38, KP_MINUS = 0x4A, KP_PLUS = 0x4E, F12 = 0x58, UP = 0x48, LEFT = 0x4B,
+             RIGHT = 0x4D, DOWN = 0x50, E0 = 0x80, PAUSE = 0xC5;
 } // namespace key

@@ -10,6 +10,7 @@ const char HELP_TEXT[] = "RAYCASTR [scene] [switches]  ray casting after Raycast
                          "  /POV:x,y,deg    start at (x, y) world units facing deg degrees\n"
                          "  /SHOT:file.pcx  render one frame, save the screen as PCX, exit\n"
                          "  /VIEW:file.txt  write that frame's per-column cast results, exit\n"
+                         "  /MAP:file.pcx   save that frame's overhead map (Tab) as PCX, exit\n"
                          "  /FRAMES:n       stop after n frames (as if ESC was pressed)\n"
                          "  /C              draw with the C++ routines, not the 386 assembly ones\n"
                          "  /SELFTEST       compare the assembly routines with the C++ ones, exit\n"
@@ -22,8 +23,10 @@ const char HELP_TEXT[] = "RAYCASTR [scene] [switches]  ray casting after Raycast
                          "  /RESERVE:kb     (tests) hold kb of DOS memory before loading\n"
                          "  /P:name         cast with variant seed (default), fine, dda or float\n"
                          "  /?              this list\n"
-                         "Keys: arrows move and turn, + and - change the wall height, F12 saves the\n"
-                         "screen as RAYSHnnn.PCX, ESC quits.\n";
+                         "Keys: arrows walk and turn, Alt+arrows or , and . strafe, Shift runs, the\n"
+                         "mouse turns (with a driver), Tab shows the map and its rays, Pause pauses\n"
+                         "(any key goes on; paused time is not in the frame rate), + and - change the\n"
+                         "wall height, F12 saves the screen as RAYSHnnn.PCX, ESC quits.\n";
 
 constexpr i32 MAX_DEGREES = 100000; // as a scene's start: keeps deg * 100 * DEG inside i32
 constexpr int MAX_ARGS = 30;
@@ -59,6 +62,7 @@ static bool option(const char *a, Options *o)
     if (starts_nocase(a, "/POV:")) return pov(a + 5, o);
     if (starts_nocase(a, "/SHOT:")) return file_arg(a + 6, &o->shot);
     if (starts_nocase(a, "/VIEW:")) return file_arg(a + 6, &o->view);
+    if (starts_nocase(a, "/MAP:")) return file_arg(a + 5, &o->map);
     if (equal_nocase(a, "/BENCH")) return o->bench = true;
     if (equal_nocase(a, "/VSYNC")) return o->vsync = true;
     if (starts_nocase(a, "/RECORD:")) return file_arg(a + 8, &o->record);
@@ -79,7 +83,7 @@ static bool option(const char *a, Options *o)
 static bool known(const char *a)
 {
     static const char *const names[] = {
-        "/POV:", "/SHOT:", "/VIEW:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:", "/RESERVE:", "/P:"};
+        "/POV:", "/SHOT:", "/VIEW:", "/MAP:", "/FRAMES:", "/RECORD:", "/PLAY:", "/DUMP:", "/LOG:", "/RESERVE:", "/P:"};
     for (const char *n : names)
         if (starts_nocase(a, n)) return true;
     return false;
@@ -102,15 +106,15 @@ static bool is_file(const char *a)
 }
 
 // The first pair of switches given together that cannot be: a batch mode
-// (/SHOT, /VIEW, /SELFTEST) renders no walk, so a walk's switches are no use.
+// (/SHOT, /MAP, /VIEW, /SELFTEST) renders no walk, so a walk's switches are no use.
 static bool conflict(const Options &o, Text *err)
 {
     const char *one = nullptr, *two = nullptr;
-    if (o.selftest && (o.shot || o.view)) {
+    if (o.selftest && (o.shot || o.map || o.view)) {
         one = "/SELFTEST";
-        two = o.shot ? "/SHOT" : "/VIEW";
-    } else if (o.selftest || o.shot || o.view) {
-        one = o.selftest ? "/SELFTEST" : o.shot ? "/SHOT" : "/VIEW";
+        two = o.shot ? "/SHOT" : o.map ? "/MAP" : "/VIEW";
+    } else if (o.selftest || o.shot || o.map || o.view) {
+        one = o.selftest ? "/SELFTEST" : o.shot ? "/SHOT" : o.map ? "/MAP" : "/VIEW";
         two = o.play        ? "/PLAY"
             : o.record      ? "/RECORD"
             : o.bench       ? "/BENCH"
@@ -148,7 +152,7 @@ bool parse_options(int argc, const char **argv, Options *o, Text *err)
     }
     // A DOS device as any file: reading CON waits for the console, writing
     // a PCX to CON or PRN sprays it over the screen or the printer.
-    const char *const files[] = {o->scene, o->shot, o->view, o->record, o->play, o->log};
+    const char *const files[] = {o->scene, o->shot, o->map, o->view, o->record, o->play, o->log};
     for (const char *f : files)
         if (f && is_device_name(f)) {
             err->str("RAYCASTR: ").str(f).str(": ").str(file_error_text(plat::ERR_DEVICE));

@@ -12,6 +12,7 @@ struct Options {
     i32 pov_angle = 0;                     // engine units
     const char *shot = nullptr;            // /SHOT:file.pcx
     const char *view = nullptr;            // /VIEW:file.txt
+    const char *map = nullptr;             // /MAP:file.pcx: the overhead map (Tab) of that frame
     i32 frames = -1;                       // /FRAMES:n (-1: until ESC)
     bool help = false;                     // /?
     bool cpp = false;                      // /C: the C++ routines, not the asm ones

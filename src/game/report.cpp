@@ -38,6 +38,8 @@ void report(const Stats &s, const Pov &pov, const StageTimes *stages)
     say(t.str("Start-up: ").fixed(s.startup * 50u / 596591u, 2).str(" s\n")); // 100 / 1193182
     t.clear();
     say(t.str(s.vsync ? "Retrace: waited\n" : "Retrace: not waited\n"));
+    t.clear();
+    if (s.paused) say(t.str("Paused: ").num(s.paused).str(" ticks, not in Ticks\n"));
     if (!stages) return;
     u32 total = stages->cast + stages->fill + stages->walls + stages->present;
     stage_line("   Cast:", stages->cast, total, s.frames);

@@ -8,13 +8,16 @@
 // startup: plat::clock() (1193182 Hz since game_main opened the timer) when
 // the first frame was on the screen; vsync: whether each blit waited for a
 // vertical retrace (its cost: /BENCH against /BENCH /VSYNC).
+// paused: ticks spent in Pause, which `ticks` (and so the frame rate) leaves out.
 struct Stats {
     u32 memory_kb, frames, ticks, memory_end_kb;
+    u32 paused = 0;
     u32 startup = 0;
     bool vsync = false;
 };
 
-// "Raycasting Performance" ... "Memory at end", "Start-up", "Retrace", then,
+// "Raycasting Performance" ... "Memory at end", "Start-up", "Retrace",
+// "Paused" (only after a pause), then,
 // with `stages`, the milliseconds per frame of each stage (cast, fill,
 // walls, present).
 void report(const Stats &s, const Pov &pov, const StageTimes *stages);

@@ -155,6 +155,8 @@ bool break_requested() { return false; }
 void timer_open() {}
 void timer_close() {}
 u32 ticks() { return 0; }
+bool mouse_open() { return false; }
+i32 mouse_motion() { return 0; }
 u32 clock() { return 0; }
 
 bool has_fpu() { return true; }

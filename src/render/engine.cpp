@@ -59,6 +59,15 @@ bool load_faces(Engine *e, const char *scene_file, bool *have_palette, Text *err
     return true;
 }
 
+// A plan without the fill (no floorceil) leaves black, not old memory,
+// around the slices.
+void clear_screen_buffer(Engine *e)
+{
+    plat::bind_frame(e->frame);
+    u32 FRAME *frame = frame_ptr<u32>(e->frame);
+    for (u16 i = 0; i < SCREEN_BYTES / 4; ++i) frame[i] = 0;
+}
+
 // A scene with light (effects.h) gets the colormap after the faces.
 bool alloc_segments(Engine *e, Text *err)
 {
@@ -86,9 +95,7 @@ ExitCode engine_load(Engine *e, const char *scene_file, Text *err)
         return EXIT_DATA;
     }
     e->flat_ready = false;
-    plat::bind_frame(e->frame);
-    u32 FRAME *frame = frame_ptr<u32>(e->frame); // no floorceil: black, not old memory
-    for (u16 i = 0; i < SCREEN_BYTES / 4; ++i) frame[i] = 0;
+    clear_screen_buffer(e);
     engine_plan(e, e->scene.effects);
     build_walls(e->scene.cells, &e->walls);
     build_heights(&e->heights, HEIGHT_SCALE_DEFAULT);
@@ -198,11 +205,38 @@ static void draw_frame(Engine *e, u32 *t)
     e->times.walls += lap(t);
 }
 
+// The benchmark-only builds of other view sizes (config.h) have no map:
+// their code segment has no room for it.
+void engine_overhead(Engine *e, bool on)
+{
+    on = on && GAME_VIEW;
+    if (on && !e->flat_ready) make_flat_colours(e);
+    if (on) overhead_colours(e->palette, e->paint.flat, &e->overhead_colours);
+    if (!on && e->overhead) {
+        clear_screen_buffer(e); // the map covered the ScreenBuffer
+        forget_fill(e);
+    }
+    e->overhead = on;
+}
+
+// The map over the whole ScreenBuffer, presented whole; its time counts as
+// the walls'.
+static void draw_map(Engine *e, u32 *t)
+{
+    plat::bind_aux(e->trig);
+    plat::bind_frame(e->frame);
+    draw_overhead(frame_ptr<u8>(e->frame), e->scene.cells, &e->view, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16,
+                  e->pov.y >> 16, &e->overhead_colours);
+    e->view_known = false;
+    e->times.walls += lap(t);
+}
+
 void render_frame(Engine *e)
 {
     u32 t = plat::clock();
     cast_view(e);
     e->times.cast += lap(&t);
+    if (GAME_VIEW && e->overhead) return draw_map(e, &t);
     draw_frame(e, &t);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 #include "render/cast.h"
 #include "render/effects.h"
+#include "render/overhead.h"
 #include "render/present.h"
 #include "base/exitcode.h"
 #include "game/move.h"
@@ -40,6 +41,8 @@ struct Engine {
     bool has_light = false;                // the frame segment holds the colormap (LIGHT_OFFSET)
     Colormap cmap = Colormap::NONE;        // what the colormap holds
     bool flat_ready = false;               // paint.flat holds the styles' flat colours (made for the first flat plan)
+    bool overhead = false;                 // the overhead map in place of the 3-D view (engine_overhead)
+    OverheadColours overhead_colours;      // its palette indices, set when it is turned on
 };
 
 // Chooses the plan for an effect set (once per scene; /SELFTEST goes
@@ -56,7 +59,11 @@ void engine_free(Engine *e);
 // no memory for them).
 bool engine_precision(Engine *e, Precision p, Text *err);
 
-void render_frame(Engine *e);   // GenView + DrawFrame into ScreenBuffer
+// The overhead map (Tab, /MAP) on or off: render_frame draws it instead of
+// the walls while it is on; off, the next frame is drawn and presented whole.
+void engine_overhead(Engine *e, bool on);
+
+void render_frame(Engine *e);   // GenView + DrawFrame (or the overhead map) into ScreenBuffer
 void forget_fill(Engine *e);    // the ScreenBuffer is not known: fill every column, present it whole
 void present_frame(Engine *e);  // ScreenBuffer + face onto the screen
 void present_screen(Engine *e); // layout, then present_frame

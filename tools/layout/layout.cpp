@@ -9,6 +9,7 @@
 //                            the same numbers as static_asserts, which
 //                            src/dos/routines.cpp compiles with clang -m16:
 //                            the DOS layout must equal the host's.
+#include "game/keys.h"
 #include "render/cast.h"
 #include "render/draw.h"
 #include "render/map.h"
@@ -39,13 +40,14 @@ void line(const char *fmt, long a = 0, long b = 0)
     out += '\n';
 }
 
-void constant(const char *name, long value, const char *what)
+// cxx: the C++ expression of the value when it is not `name` itself.
+void constant(const char *name, long value, const char *what, const char *cxx = nullptr)
 {
     char buf[256];
     std::snprintf(buf, sizeof buf, "%-16s EQU %-8ld ; %s", name, value, what);
     out += buf;
     out += '\n';
-    assert_line(name, value);
+    assert_line(cxx ? cxx : name, value);
 }
 
 // One structure: its fields in offset order, a gap (if the compiler left
@@ -179,6 +181,8 @@ int main(int argc, char **argv)
         FIELD(s, WallMaps, xwall, "xwall[row * 64 + k]");
         FIELD(s, WallMaps, ywall, "ywall[k * 64 + column]");
     }
+    line("; game/keys.h");
+    constant("KEY_PAUSE", key::PAUSE, "kb_hit index of Pause (E1 1D 45 ...), a code no key sends", "key::PAUSE");
     line("; variants/variants.h");
     constant("FINE_ANGLES", FINE_ANGLES, "fine's angle units a turn (1/16 degree)");
     constant("FINE_Q", FINE_Q, "a quadrant of them");
