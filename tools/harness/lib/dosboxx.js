@@ -135,6 +135,7 @@ class Session {
       else if ("waitFor" in s) await this.waitStep(s);
       else if ("waitVideo" in s) await this.waitVideo(s.waitVideo);
       else if ("waitFile" in s) await this.waitFile(s);
+      else if ("mouse" in s) this.ci.sendMouseRelativeMotion(s.mouse[0], s.mouse[1]);
       else this.shots.push(await this.shot(s.shot));
     }
   }

@@ -4,6 +4,7 @@
 //   {"press": K} {"release": K} {"hold": K, "ms": N} {"wait": N}
 //   {"waitFor": "text", "timeout": N} {"waitFile": "NAME", "timeout": N}
 //   {"waitVideo": "640x400"} {"shot": "name"}
+//   {"mouse": [dx, dy]} (DOSBox-X: the mouse moved by dx, dy, what its int 33h driver counts)
 "use strict";
 
 // GLFW key codes (what the emulator takes).  "+" and PLUS are the main
@@ -13,7 +14,7 @@ const KEY_CODES = {
   ESC: 256, ENTER: 257, TAB: 258, BACKSPACE: 259, RIGHT: 262, LEFT: 263, DOWN: 264, UP: 265,
   F1: 290, F2: 291, F3: 292, F4: 293, F5: 294, F6: 295, F7: 296, F8: 297, F9: 298, F10: 299,
   F11: 300, F12: 301, PAUSE: 284, EQUAL: 61, PLUS: 61, "+": 61, "=": 61, MINUS: 45, "-": 45, SPACE: 32,
-  LSHIFT: 340, LCTRL: 341, LALT: 342,
+  LSHIFT: 340, LCTRL: 341, LALT: 342, COMMA: 44, ",": 44, PERIOD: 46, ".": 46,
   KP_DIVIDE: 331, KP_MULTIPLY: 332, KP_MINUS: 333, KP_PLUS: 334, KP_ENTER: 335,
   ...Object.fromEntries(Array.from({ length: 10 }, (_, i) => [`KP_${i}`, 320 + i])),
 };
@@ -26,7 +27,7 @@ function keyCode(k) {
   throw new Error(`unknown key: ${k} (names: ${Object.keys(KEY_CODES).join(" ")}, A-Z, 0-9)`);
 }
 
-const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "waitFile", "waitVideo", "shot"];
+const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "waitFile", "waitVideo", "shot", "mouse"];
 
 function checkScript(script) {
   if (!Array.isArray(script)) throw new Error("key script must be a JSON array");
