@@ -12,6 +12,10 @@
 //           frames' ticks (the pause left out)
 //   edge    HARD.SCN from (3900,2590) east to the open map edge, LEFT, UP:
 //           slides north along the edge instead of stopping
+//   map     Tab at demo_corner's POV: the screen is the golden
+//           map_demo_corner.pcx (raycastr-host /MAP:) pixel for pixel, the
+//           face box aside (it animates); Tab again: the 3-D view,
+//           demo_corner.pcx
 // Key holds are host milliseconds, so the tests ask for directions and
 // ratios, never for distances a given hold must reach.
 "use strict";
@@ -22,6 +26,11 @@ const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
 const { harness, paths, checkReport } = require("./common");
+const { screenOf, inBox } = require("../../tools/harness/lib/screen");
+const { diffImage } = require("../../tools/harness/lib/diffpage");
+
+const GOLDEN = path.join(__dirname, "../golden");
+const FACE = { x: 266, y: 133, w: 50, h: 45 };
 
 const IN = { UP: 1, DOWN: 2, LEFT: 4, RIGHT: 8, STRAFE_L: 16, STRAFE_R: 32, RUN: 64 };
 
@@ -124,5 +133,18 @@ test("controls", async (t) => {
     const end = run.log.at(-1);
     assert.ok(end.deg > 270 && end.deg < 360, `turned north-east: ${end.deg}`);
     assert.ok(end.y < 2590 - 20 && end.x >= 4086 && end.x < 4096, `slid north along the edge to ${end.x},${end.y}`);
+  });
+  await t.test("map", async () => {
+    const r = await harness.run({
+      ...paths(), args: "/POV:1088,768,45", cycles: "fixed 20000", timeoutMs: 60000,
+      keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { hold: "TAB", ms: 100 }, { wait: 600 }, { shot: "map" },
+        { hold: "TAB", ms: 100 }, { wait: 600 }, { shot: "view" }, { hold: "ESC", ms: 150 }],
+    });
+    checkReport(r.lines);
+    for (const [shot, name] of [[r.shots[0], "map_demo_corner"], [r.shots[1], "demo_corner"]]) {
+      const want = screenOf(harness.decodePcx(fs.readFileSync(path.join(GOLDEN, `${name}.pcx`))));
+      const { pixels } = diffImage(want, shot, undefined, inBox(want.width, 2, FACE));
+      assert.equal(pixels, 0, `the screen after Tab equals ${name}.pcx (${pixels} pixels differ)`);
+    }
   });
 });

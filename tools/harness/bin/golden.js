@@ -1,5 +1,6 @@
 #!/usr/bin/env node
-// golden -- the golden-frame check.  For every POV in tests/golden/povs.txt:
+// golden -- the golden-frame check.  For every POV in tests/golden/povs.txt
+// (a line ending in "map": its overhead map, /MAP: instead of /SHOT:):
 //   host    render with raycastr-host, compare with tests/golden/<name>.pcx/.txt:
 //           a change detector (the goldens are raycastr-host renders, see update),
 //           it fails on any change to a frame, not only on a wrong one
@@ -22,12 +23,15 @@ const GOLDEN = path.join(ROOT, "tests/golden");
 function povs() {
   return fs.readFileSync(path.join(GOLDEN, "povs.txt"), "utf8").split("\n")
     .filter((l) => l.trim() && !l.startsWith("#"))
-    .map((l) => { const [name, scene, x, y, deg] = l.trim().split(/\s+/); return { name, scene, x, y, deg }; });
+    .map((l) => {
+      const [name, scene, x, y, deg, kind] = l.trim().split(/\s+/);
+      return { name, scene, x, y, deg, frame: kind === "map" ? "/MAP:" : "/SHOT:" };
+    });
 }
 
 function renderHost(host, p, dir) {
   const out = path.join(dir, p.name);
-  execFileSync(host, [`data/${p.scene}`, `/POV:${p.x},${p.y},${p.deg}`, `/SHOT:${out}.pcx`, `/VIEW:${out}.txt`],
+  execFileSync(host, [`data/${p.scene}`, `/POV:${p.x},${p.y},${p.deg}`, `${p.frame}${out}.pcx`, `/VIEW:${out}.txt`],
     { cwd: ROOT, stdio: ["ignore", "pipe", "inherit"] });
   return { pcx: fs.readFileSync(`${out}.pcx`), txt: fs.readFileSync(`${out}.txt`) };
 }
@@ -35,7 +39,7 @@ function renderHost(host, p, dir) {
 async function renderDos(o, p) {
   const r = await harness.run({
     exe: o.exe, data: o.data, emulator: o.emulator, cycles: "fixed 50000", timeoutMs: 60000,
-    args: `DATA\\${p.scene} /POV:${p.x},${p.y},${p.deg} /SHOT:S.PCX /VIEW:S.TXT ${o.extra}`,
+    args: `DATA\\${p.scene} /POV:${p.x},${p.y},${p.deg} ${p.frame}S.PCX /VIEW:S.TXT ${o.extra}`,
     readFiles: ["S.PCX", "S.TXT"],
   });
   if (r.errorlevel !== 0) throw new Error(`${p.name}: errorlevel ${r.errorlevel}: ${r.lines.join(" / ")}`);
