@@ -50,6 +50,7 @@
         INCLUDE "layout.inc"            ; VIEW_W ANGLES CELL ..., Slice View TrigTables WallMaps
 
         PUBLIC  asm_gen_view
+        EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
 
 CROSS_LIMIT EQU WORLD*10000h            ; (u32)cross must stay below: 16.16 world units
 MAX_LINES   EQU MAP_CELLS+1             ; boundaries a line crosses
@@ -74,8 +75,24 @@ trig_base       dw ?                    ; const TrigTables AUX *t
 slice_off       dw ?                    ; &v->slice[i] - 2 * bp (the same until a wraps)
 view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
+seed_entry      dw 2 dup (?)            ; the near entry's CALL FAR target: offset, segment
 
+; The near entry C++ calls (in .text): GenView runs in the variants segment
+; (src/dos/raycastr.ld), as the variants' do, so that .text keeps room for
+; the C++; one far call a frame.
         CODESEG
+; extern "C" void asm_gen_view(const WallMaps *w, const TrigTables AUX *t,
+;                              i32 x, i32 y, i32 angle, View *v)
+PROC    asm_gen_view
+        mov     [word seed_entry],view_seed ; seed_entry = CS + __variants_paras : view_seed
+        mov     ax,cs
+        add     ax,__variants_paras
+        mov     [word seed_entry+2],ax
+        call    far [seed_entry]        ; view_seed(the same arguments)
+        RET
+ENDP    asm_gen_view
+
+        CODESEG variants
 
 ; esi = cross at the ray's first boundary: (pov << 16) + (i32)((i64)first
 ; * step >> 6) + bias, and ebx = step (for INSIDE_COUNT and the walk).
@@ -417,11 +434,10 @@ quad%1_axis:
         jmp     %4
 %endmacro
 
-; extern "C" void asm_gen_view(const WallMaps *w, const TrigTables AUX *t,
-;                              i32 x, i32 y, i32 angle, View *v)
+; view_seed: asm_gen_view's body, called far.
 ; The POV is inside the map, 0 <= x, y < 4096 (as the C++, which indexes
 ; the maps with it).
-PROC    asm_gen_view w:word, t:word, x:dword, y:dword, angle:dword, v:word
+PROC    view_seed FAR w:word, t:word, x:dword, y:dword, angle:dword, v:word
         USES    ebp, ebx, esi, edi
         mov     ax,[t]                  ; trig_base = t
         mov     [trig_base],ax
@@ -551,6 +567,6 @@ next_run:
         AXIS_YZ 1,ray_south,64,quad1_yz_hit ; 90: south
         AXIS_XZ 2,ray_west,-1,quad2_xz_hit ; 180: west
         AXIS_YZ 3,ray_north,-64,quad3_yz_hit ; 270: north
-ENDP    asm_gen_view
+ENDP    view_seed
 
         END
