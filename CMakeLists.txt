@@ -47,8 +47,7 @@ add_subdirectory(tools/accuracy)
 include(cmake/dos.cmake)
 # Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
-    src/game/game.cpp src/game/replay.cpp
-    src/render/selftest.cpp src/render/overhead.cpp src/dos/main.cpp src/dos/platform.cpp)
+    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS
@@ -56,7 +55,8 @@ set(RAYCASTR_DOS
     COLD ${DOS_COLD}
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
-    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm)
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm
+        asm/overhead.asm)
 dos_executable(NAME RAYCASTR.EXE ${RAYCASTR_DOS})
 # Benchmark-only builds with another view size (docs/performance.md): the
 # same program, one table step per column, the view centred on the screen.

@@ -205,13 +205,9 @@ static void draw_frame(Engine *e, u32 *t)
     e->times.walls += lap(t);
 }
 
-// The benchmark-only builds of other view sizes (config.h) have no map:
-// their code segment has no room for it.
 void engine_overhead(Engine *e, bool on)
 {
-    on = on && GAME_VIEW;
     if (on && !e->flat_ready) make_flat_colours(e);
-    if (on) overhead_colours(e->palette, e->paint.flat, &e->overhead_colours);
     if (!on && e->overhead) {
         clear_screen_buffer(e); // the map covered the ScreenBuffer
         forget_fill(e);
@@ -225,8 +221,8 @@ static void draw_map(Engine *e, u32 *t)
 {
     plat::bind_aux(e->trig);
     plat::bind_frame(e->frame);
-    draw_overhead(frame_ptr<u8>(e->frame), e->scene.cells, &e->view, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16,
-                  e->pov.y >> 16, &e->overhead_colours);
+    RC_OVERHEAD_MAP(frame_ptr<u8>(e->frame), e->scene.cells, &e->view, aux_ptr<TrigTables>(e->trig), e->pov.x >> 16,
+                    e->pov.y >> 16, e->palette, e->paint.flat);
     e->view_known = false;
     e->times.walls += lap(t);
 }
@@ -236,7 +232,7 @@ void render_frame(Engine *e)
     u32 t = plat::clock();
     cast_view(e);
     e->times.cast += lap(&t);
-    if (GAME_VIEW && e->overhead) return draw_map(e, &t);
+    if (e->overhead) return draw_map(e, &t);
     draw_frame(e, &t);
 }
 

@@ -42,7 +42,6 @@ struct Engine {
     Colormap cmap = Colormap::NONE;        // what the colormap holds
     bool flat_ready = false;               // paint.flat holds the styles' flat colours (made for the first flat plan)
     bool overhead = false;                 // the overhead map in place of the 3-D view (engine_overhead)
-    OverheadColours overhead_colours;      // its palette indices, set when it is turned on
 };
 
 // Chooses the plan for an effect set (once per scene; /SELFTEST goes

@@ -10,22 +10,21 @@
 constexpr int OVERHEAD_SIDE = VIEW_W < VIEW_H ? VIEW_W : VIEW_H;
 constexpr int OVERHEAD_X = (VIEW_W - OVERHEAD_SIDE) / 2, OVERHEAD_Y = (VIEW_H - OVERHEAD_SIDE) / 2;
 
-// Palette indices, the scene palette's nearest to the map's colours.
-struct OverheadColours {
-    u8 style[STYLES + 1]; // 1..16: the style's flat colour; 0: open floor
-    u8 outside;           // the view around the square
-    u8 x_ray, y_ray;      // a ray whose hit is an X wall (RayXZ won) / a Y wall (RayYZ)
-    u8 no_hit;            // a ray that left the map
-    u8 pov;               // the player
-};
-
-// flat: each style's flat colour (flat_color), flat[0] unused.
-void overhead_colours(const u8 *palette, const u8 *flat, OverheadColours *c);
-
-// Nearest palette index to (r, g, b), 8 bits each as in the PCX files.
-u8 nearest_colour(const u8 *palette, int r, int g, int b);
-
 // The map of `cells` with view `v` cast from (x, y) into the ScreenBuffer
-// `screen` (VIEW_W x VIEW_H); t is bound to AUX.
-void draw_overhead(u8 FRAME *screen, const u8 *cells, const View *v, const TrigTables AUX *t, i32 x, i32 y,
-                   const OverheadColours *c);
+// `screen` (VIEW_W x VIEW_H); t is bound to AUX.  Its colours are the
+// nearest of `palette` (8-bit RGB) to the map's: open floor dark grey,
+// outside the square black, X-wall rays (RayXZ won) yellow, Y-wall rays
+// cyan, rays that left the map magenta, the POV red; a solid cell is its
+// style's flat colour, flat[style] (flat_color).
+extern "C" void overhead_map(u8 FRAME *screen, const u8 *cells, const View *v, const TrigTables AUX *t, i32 x, i32 y,
+                             const u8 *palette, const u8 *flat);
+
+// RAYCASTR.EXE's .text has no room for overhead_map: it is compiled into
+// the variants segment and called far through asm/overhead.asm's near entry.
+#if defined(RC_DOS)
+extern "C" void asm_overhead_map(u8 FRAME *screen, const u8 *cells, const View *v, const TrigTables AUX *t, i32 x,
+                                 i32 y, const u8 *palette, const u8 *flat);
+#define RC_OVERHEAD_MAP asm_overhead_map
+#else
+#define RC_OVERHEAD_MAP overhead_map
+#endif
