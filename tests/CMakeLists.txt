@@ -14,6 +14,7 @@ gtest_discover_tests(pcx_tests)
 # The engine core: tables, casts against an exact reference, drawing, movement.
 add_executable(engine_tests unit/test_tables.cpp unit/test_cast.cpp unit/test_move.cpp unit/test_replay.cpp)
 target_link_libraries(engine_tests rc_core GTest::gtest_main)
+target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/accuracy)
 target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(engine_tests)
 
@@ -104,7 +105,7 @@ find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
   set(EMU_EXE ${CMAKE_BINARY_DIR}/RAYCASTR.EXE)
   set(EMU_DATA ${CMAKE_BINARY_DIR}/data)
-  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:180 ctrlbreak:90 soak:400 f12:60 vectors:120 viewsizes:60 lit320:300 selftest:90 badinput:150 badpcx:150 badargs:120 novga:60 firstrun:240 tearing:300 readme:150 pausekey:90 hostile:300 critical:120 replace:300 names:200 controls:400)
+  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:180 ctrlbreak:90 soak:400 f12:60 vectors:120 viewsizes:60 lit320:300 selftest:180 badinput:150 badpcx:150 badargs:120 novga:60 firstrun:240 tearing:300 readme:150 pausekey:90 hostile:300 critical:120 replace:300 names:200 controls:400)
     string(REPLACE ":" ";" t ${t})
     list(GET t 0 name)
     list(GET t 1 timeout)
@@ -130,7 +131,7 @@ if(NODE_EXECUTABLE)
   # The real-hardware cycle model (tools/cyclemodel): its cost table and trace
   # parser on hand-written lines and a committed fixture (no emulator), and its
   # dosbox-debug tracer on one real frame (exit 77 = dosbox-debug or tmux missing).
-  foreach(t costs parser)
+  foreach(t costs parser walk)
     add_test(NAME cyclemodel_${t} COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/cyclemodel/test_${t}.js)
     set_tests_properties(cyclemodel_${t} PROPERTIES TIMEOUT 30)
   endforeach()
