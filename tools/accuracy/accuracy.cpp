@@ -71,7 +71,7 @@ void measure(Precision p, const World &w, int x, int y, int a, const HeightTable
         s->height_max = std::max<double>(s->height_max, k.height_err);
         s->height_sum += k.height_err;
         s->height_off += k.height_err > 0;
-        if (k.strict_style) {
+        if (k.same_wall) {
             ++s->tex_cols;
             s->tex_max = std::max<double>(s->tex_max, k.tex_err);
             s->tex_sum += k.tex_err;

@@ -75,6 +75,7 @@ struct ColumnCheck {
     bool exact_hit = false, variant_hit = false;
     bool style_ok = true;                         // same style, or the other of a tie at a grid corner
     bool strict_style = true;                     // same style, no tie allowance
+    bool same_wall = false;                       // same style and axis: tex_err compares its columns
     bool see_through = false;                     // exact hits, the variant hits nothing or a farther wall
     double exact_perp = 0, raw = 0, dist_err = 0; // before the clamps
     double clamped_err = 0;                       // |clamped distance - clamped exact|
@@ -107,7 +108,8 @@ inline ColumnCheck check_column(Precision p, const World &w, int x, int y, int p
     ex = ex < MIN_DISTANCE ? MIN_DISTANCE : ex >= MAX_DISTANCE ? MAX_DISTANCE - 1 : ex;
     c.clamped_err = std::fabs((double)col.distance - ex);
     c.height_err = std::abs(ht.height[col.distance] - ht.height[ex]);
-    if (c.strict_style) c.tex_err = std::abs(col.texcol - exact_texcol(e, th));
+    c.same_wall = c.strict_style && (col.side == 1) == !e.x_wall;
+    if (c.same_wall) c.tex_err = std::abs(col.texcol - exact_texcol(e, th));
     return c;
 }
 
