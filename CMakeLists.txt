@@ -20,6 +20,7 @@ set(CORE_SOURCES
     src/render/draw.cpp
     src/render/effects.cpp
     src/render/present.cpp
+    src/render/overhead.cpp
     src/render/routines.cpp
     src/render/selftest.cpp
     src/game/move.cpp
@@ -54,7 +55,8 @@ set(RAYCASTR_DOS
     COLD ${DOS_COLD}
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
-    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm)
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm
+        asm/overhead.asm)
 dos_executable(NAME RAYCASTR.EXE ${RAYCASTR_DOS})
 # Benchmark-only builds with another view size (docs/performance.md): the
 # same program, one table step per column, the view centred on the screen.

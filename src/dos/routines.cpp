@@ -3,6 +3,7 @@
 #include "dos/asm.h"
 #include "dos/fault.h"
 #include "dos/scale.h"
+#include "game/keys.h"
 #include "platform.h"
 #include "render/present.h"
 
