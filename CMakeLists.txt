@@ -28,7 +28,9 @@ set(CORE_SOURCES
     src/render/engine.cpp
     src/game/game.cpp
     src/game/report.cpp
-    src/variants/variants.cpp)
+    src/variants/variants.cpp
+    src/variants/fine.cpp
+    src/variants/dda.cpp)
 # Compiled for the 387 in RAYCASTR.EXE (cmake/dos.cmake FLOAT): /P:float.
 set(FLOAT_SOURCES src/variants/float.cpp)
 
@@ -54,7 +56,7 @@ set(RAYCASTR_DOS
     COLD ${DOS_COLD}
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
-    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm)
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/dda.asm asm/fine.asm asm/float.asm asm/draw.asm asm/present.asm)
 dos_executable(NAME RAYCASTR.EXE ${RAYCASTR_DOS})
 # Benchmark-only builds with another view size (docs/performance.md): the
 # same program, one table step per column, the view centred on the screen.

@@ -10,7 +10,7 @@
 ; This file adds, as macros:
 ;
 ;   IDEAL  P386                         the mode lines (P386: 16-bit segments, 386 code)
-;   P387                                387 instructions (asm/variants.asm's float)
+;   P387                                387 instructions (asm/float.asm)
 ;   CODESEG [name]  DATASEG  UDATASEG   the simplified segments (.text or .name,
 ;                                       .data, .bss); CODESEG STARTUP: the entry
 ;   PUBLIC a, b ...  EXTRN a:PROC ...   symbols shared with C++ and the linker

@@ -11,7 +11,7 @@
 inline i32 fits32(i64 v) { return (i32)v; }
 inline u32 fitsu32(u64 v) { return (u32)v; }
 #else
-extern u32 range_violations; // src/variants.cpp
+inline u32 range_violations = 0; // one counter for every file (C++17 inline)
 inline i32 fits32(i64 v)
 {
     if (v < -(i64)0x80000000ll || v > (i64)0x7FFFFFFF) ++range_violations;

@@ -7,7 +7,7 @@
 // P + t D.  While it runs the x87 rounds to 53 bits, to nearest
 // (plat::fpu_double), and neither build contracts to FMA (-ffp-contract=off),
 // so every operation rounds once as IEEE double: RAYCASTR.EXE's C++, its asm
-// (asm/variants.asm: asm_view_float) and the host's SSE2 give the same bits
+// (asm/float.asm: asm_view_float) and the host's SSE2 give the same bits
 // however the compiler keeps or spills them.  The interface is integers
 // only: the other files cannot pass or return doubles.
 #include "variants/variants.h"
@@ -90,3 +90,5 @@ void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *ra
     }
     plat::fpu_restore(control);
 }
+
+void view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v) { gen_view_float(w, x, y, angle, v, nullptr); }
