@@ -20,12 +20,12 @@ set(CORE_SOURCES
     src/render/draw.cpp
     src/render/effects.cpp
     src/render/present.cpp
-    src/render/routines.cpp
-    src/render/selftest.cpp
+    src/engine/routines.cpp
+    src/engine/selftest.cpp
     src/game/move.cpp
     src/game/options.cpp
     src/game/replay.cpp
-    src/render/engine.cpp
+    src/engine/engine.cpp
     src/game/game.cpp
     src/game/report.cpp
     src/variants/variants.cpp
@@ -48,7 +48,7 @@ add_subdirectory(tools/accuracy)
 include(cmake/dos.cmake)
 # Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
-    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
+    src/engine/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS

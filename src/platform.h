@@ -5,8 +5,8 @@
 // RAYCASTR.EXE (int 21h, int 10h, the NASM interrupt handlers), and
 // src/host/platform.cpp for the native build (stdio, malloc, no keyboard).
 #pragma once
-#include "base/seg.h"
-#include "base/types.h"
+#include "seg.h"
+#include "types.h"
 
 namespace plat {
 

@@ -5,7 +5,7 @@
 // counted in range_violations (the tests require it to stay 0), so the
 // hard-case tests prove that no intermediate needs more than 32 bits.
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 #if defined(RC_DOS)
 inline i32 fits32(i64 v) { return (i32)v; }

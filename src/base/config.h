@@ -1,6 +1,6 @@
 // config.h -- the engine's fixed dimensions and world conventions (docs/design.md).
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 constexpr int SCREEN_W = 320, SCREEN_H = 200;
 // The 3-D viewport and where it sits.  RAYCASTR is 240x120 at (20, 40);

@@ -8,7 +8,7 @@
 // Errors are static strings such as "truncated RLE data"; nullptr means OK.
 #pragma once
 #include "base/reader.h"
-#include "base/seg.h"
+#include "seg.h"
 
 constexpr int PCX_MAX_W = 320, PCX_MAX_H = 200;
 

@@ -2,7 +2,7 @@
 // the host tests can check them: 64-bit division (what libgcc's __udivdi3
 // family does for the DOS build).
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 namespace rt {
 

@@ -1,6 +1,6 @@
 // text.h -- printf-free formatting into a fixed buffer (no libc in DOS).
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 class Text {
 public:

@@ -1,7 +1,7 @@
 // main.cpp (DOS) -- splits the PSP command tail into arguments and runs the
 // program.  Everything after this goes through the platform seam.
 #include "game/game.h"
-#include "base/seg.h"
+#include "seg.h"
 #include "dos/asm.h"
 
 static char tail[128];

@@ -1,5 +1,5 @@
 // routines.cpp (DOS) -- the 386 assembly set of routines.h.
-#include "render/routines.h"
+#include "engine/routines.h"
 #include "dos/asm.h"
 #include "dos/scale.h"
 #include "platform.h"

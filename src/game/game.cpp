@@ -1,14 +1,14 @@
 // game.cpp -- RAYCASTR's program: options, loading, the batch switches, the
 // interactive frame loop (the seed's EventLoop).
 #include "game/game.h"
-#include "render/engine.h"
+#include "engine/engine.h"
 #include "base/exitcode.h"
 #include "game/keys.h"
 #include "game/options.h"
 #include "platform.h"
 #include "game/replay.h"
 #include "game/report.h"
-#include "render/selftest.h"
+#include "engine/selftest.h"
 #include "variants/variants.h"
 
 namespace {

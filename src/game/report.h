@@ -1,7 +1,7 @@
 // report.h -- the seed's performance report, printed after the frame loop.
 #pragma once
 #include "game/move.h"
-#include "render/engine.h"
+#include "engine/engine.h"
 
 // What the frame loop measured.  Memory is the largest free DOS block when
 // the walk starts and when it ends, in KB; ticks are 18.2 Hz BIOS ticks.

@@ -1,6 +1,6 @@
 // fast_routines.cpp (host) -- the host build has no assembly: its "fast"
 // set is the C++ one.
-#include "render/routines.h"
+#include "engine/routines.h"
 #include "render/draw.h"
 #include "render/present.h"
 

@@ -4,7 +4,7 @@
 #pragma once
 #include "base/config.h"
 #include "base/scene.h"
-#include "base/seg.h"
+#include "seg.h"
 
 // The wall drawers (Routines::wall(kind)).  "lit" ones look every pixel up
 // in a colormap row chosen once per slice.

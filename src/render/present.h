@@ -3,7 +3,7 @@
 #pragma once
 #include "base/config.h"
 #include "render/effects.h"
-#include "base/seg.h"
+#include "seg.h"
 #include "render/cast.h"
 
 // The frame segment (FRAME): ScreenBuffer, then the face frames (50x45 each,

@@ -6,7 +6,7 @@
 // about 60 ms at 3000 cycles (docs/performance.md, start-up).
 #pragma once
 #include "base/config.h"
-#include "base/seg.h"
+#include "seg.h"
 
 // The trig tables fill one far segment (AUX while casting or moving):
 // six tables of 1440 entries (index: angle in 1/4 degrees, 0..1439) and one

@@ -8,7 +8,7 @@
 #include "game/replay.h"
 #include "render/draw.h"
 #include "render/present.h"
-#include "render/selftest.h"
+#include "engine/selftest.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 #include "render/draw.h"
-#include "render/engine.h"
+#include "engine/engine.h"
 #include "base/pcx.h"
 #include "render/present.h"
 

@@ -4,8 +4,8 @@
 // whole frames -- the View, all ScreenBuffer bytes and the present blit into
 // video memory.
 #pragma once
-#include "render/engine.h"
-#include "render/routines.h"
+#include "engine/engine.h"
+#include "engine/routines.h"
 
 struct SelftestResult {
     u32 rays = 0; // rays (View columns) compared, VIEW_W a View

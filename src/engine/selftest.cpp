@@ -1,5 +1,5 @@
 // selftest.cpp -- see selftest.h.
-#include "render/selftest.h"
+#include "engine/selftest.h"
 #include "render/draw.h"
 #include "platform.h"
 #include "render/present.h"

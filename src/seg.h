@@ -9,7 +9,7 @@
 // platform seam binds the segment register before a stage runs.  On the host
 // both spaces are ordinary memory and the qualifiers vanish.
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 #if defined(RC_DOS)
 #define AUX __seg_fs

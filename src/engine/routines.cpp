@@ -1,5 +1,5 @@
 // routines.cpp -- see routines.h.
-#include "render/routines.h"
+#include "engine/routines.h"
 #include "render/draw.h"
 #include "render/present.h"
 

@@ -1,11 +1,11 @@
 // engine.cpp -- see engine.h.
-#include "render/engine.h"
+#include "engine/engine.h"
 #include "render/draw.h"
 #include "base/pcx.h"
 #include "platform.h"
 #include "render/present.h"
 #include "base/reader.h"
-#include "render/routines.h"
+#include "engine/routines.h"
 #include "variants/variants.h"
 
 namespace {
