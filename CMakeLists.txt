@@ -35,7 +35,7 @@ set(CORE_SOURCES
 set(FLOAT_SOURCES src/variants/float.cpp)
 
 # ---- host ------------------------------------------------------------------
-add_library(rc_core STATIC ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
+add_library(rc_core STATIC ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp)
 target_include_directories(rc_core PUBLIC src)
 target_compile_options(rc_core PRIVATE -Wall -Wextra)
 add_executable(raycastr-host src/host/main.cpp)

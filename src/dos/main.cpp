@@ -1,16 +1,19 @@
 // main.cpp (DOS) -- splits the PSP command tail into arguments and runs the
-// program.  Everything after this goes through the platform seam.
+// program with the 386 assembly routines.  Like everything else it reaches
+// the machine through the platform seam (the PSP through AUX).
 #include "game/game.h"
-#include "seg.h"
+#include "platform.h"
 #include "dos/asm.h"
+#include "dos/routines.h"
 
 static char tail[128];
 static const char *argv_buf[66]; // a 126-character tail has at most 63 words
 
 int dos_main()
 {
-    __asm__ volatile("movw %0, %%fs" : : "rm"(psp_seg) : "memory");
-    const u8 __seg_fs *psp = (const u8 __seg_fs *)0;
+    Far psp_block = {psp_seg, 0};
+    plat::bind_aux(psp_block);
+    const u8 AUX *psp = aux_ptr<u8>(psp_block);
     u8 n = psp[0x80]; // tail length, then the text
     if (n > 126) n = 126;
     for (u8 i = 0; i < n; ++i) tail[i] = (char)psp[0x81 + i];
@@ -25,5 +28,5 @@ int dos_main()
         while (*p && *p != ' ' && *p != '\t') ++p;
     }
     argv_buf[argc] = nullptr;
-    return game_main(argc, argv_buf);
+    return game_main(argc, argv_buf, ASM_ROUTINES);
 }

@@ -1,5 +1,5 @@
-// routines.cpp (DOS) -- the 386 assembly set of routines.h.
-#include "engine/routines.h"
+// routines.cpp (DOS) -- the 386 assembly set of engine/routines.h.
+#include "dos/routines.h"
 #include "dos/asm.h"
 #include "dos/scale.h"
 #include "platform.h"
@@ -68,15 +68,15 @@ void flat_lit_asm(const View *v, const HeightTables *h, const WallPaint *p)
 #endif
 } // namespace
 
-const Routines FAST_ROUTINES = {asm_gen_view,
-                                asm_view_fine,
-                                dda_asm,
-                                float_asm,
-                                asm_fill_floor_ceiling,
-                                asm_blit,
-                                asm_present_view,
+const Routines ASM_ROUTINES = {asm_gen_view,
+                               asm_view_fine,
+                               dda_asm,
+                               float_asm,
+                               asm_fill_floor_ceiling,
+                               asm_blit,
+                               asm_present_view,
 #ifdef RC_NO_EFFECTS // effects.h: plan_for
-                                {textured_asm, textured_asm, textured_asm, textured_asm}};
+                               {textured_asm, textured_asm, textured_asm, textured_asm}};
 #else
-                                {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};
+                               {textured_asm, textured_lit_asm, flat_asm, flat_lit_asm}};
 #endif

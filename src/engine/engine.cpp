@@ -5,7 +5,6 @@
 #include "platform.h"
 #include "render/present.h"
 #include "base/reader.h"
-#include "engine/routines.h"
 #include "variants/variants.h"
 
 namespace {
@@ -168,11 +167,11 @@ static void cast_view(Engine *e)
     switch (e->precision) {
     case Precision::FINE:
         plat::bind_aux(e->fine);
-        active_routines->gen_fine(&e->walls, aux_ptr<FineTables>(e->fine), x, y, a, &e->view);
+        e->routines->gen_fine(&e->walls, aux_ptr<FineTables>(e->fine), x, y, a, &e->view);
         break;
-    case Precision::DDA: active_routines->gen_dda(&e->walls, t, x, y, a, &e->view); break;
-    case Precision::FLOAT: active_routines->gen_float(&e->walls, x, y, a, &e->view); break;
-    default: active_routines->gen_view(&e->walls, t, x, y, a, &e->view); break;
+    case Precision::DDA: e->routines->gen_dda(&e->walls, t, x, y, a, &e->view); break;
+    case Precision::FLOAT: e->routines->gen_float(&e->walls, x, y, a, &e->view); break;
+    default: e->routines->gen_view(&e->walls, t, x, y, a, &e->view); break;
     }
 }
 
@@ -191,10 +190,10 @@ static void draw_frame(Engine *e, u32 *t)
     plat::bind_aux(e->textures);
     plat::bind_frame(e->frame);
     if (e->plan.fill)
-        active_routines->fill_floor_ceiling(frame_ptr<u8>(e->frame), &e->view, e->heights.height, e->fill_rows,
-                                            e->scene.ceiling_color, e->scene.floor_color);
+        e->routines->fill_floor_ceiling(frame_ptr<u8>(e->frame), &e->view, e->heights.height, e->fill_rows,
+                                        e->scene.ceiling_color, e->scene.floor_color);
     e->times.fill += lap(t);
-    active_routines->wall(e->plan.walls)(&e->view, &e->heights, &e->paint);
+    e->routines->wall(e->plan.walls)(&e->view, &e->heights, &e->paint);
     e->times.walls += lap(t);
 }
 
@@ -225,12 +224,12 @@ void present_frame(Engine *e)
     plat::bind_frame(e->frame);
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     u8 AUX *screen = aux_ptr<u8>(video);
-    active_routines->present_view(frame, screen + VIEW_Y * SCREEN_W + VIEW_X, &e->view, e->heights.height,
-                                  e->strip_rows, e->view_known && e->face_drawn != 0);
+    e->routines->present_view(frame, screen + VIEW_Y * SCREEN_W + VIEW_X, &e->view, e->heights.height, e->strip_rows,
+                              e->view_known && e->face_drawn != 0);
     e->view_known = true;
     if (e->plan.face && e->face + 1 != e->face_drawn) {
-        active_routines->blit(frame + FACE_OFFSET + e->face * FACE_BYTES, FACE_W, screen + FACE_Y * SCREEN_W + FACE_X,
-                              FACE_W, FACE_H);
+        e->routines->blit(frame + FACE_OFFSET + e->face * FACE_BYTES, FACE_W, screen + FACE_Y * SCREEN_W + FACE_X,
+                          FACE_W, FACE_H);
         e->face_drawn = e->face + 1;
     }
     if (!e->plan.face) e->face_drawn = -1;

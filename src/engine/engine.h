@@ -5,9 +5,10 @@
 #include "render/effects.h"
 #include "render/present.h"
 #include "base/exitcode.h"
-#include "game/move.h"
+#include "render/pov.h"
 #include "base/scene.h"
 #include "base/text.h"
+#include "engine/routines.h"
 #include "variants/variants.h"
 
 // Time spent in each stage, in plat::clock() units (1193182 Hz; 0 on the host).
@@ -40,6 +41,8 @@ struct Engine {
     bool has_light = false;                // the frame segment holds the colormap (LIGHT_OFFSET)
     Colormap cmap = Colormap::NONE;        // what the colormap holds
     bool flat_ready = false;               // paint.flat holds the styles' flat colours (made for the first flat plan)
+    // The set the stages run (routines.h): the entry's, or CPP_ROUTINES (/C).
+    const Routines *routines = &CPP_ROUTINES;
 };
 
 // Chooses the plan for an effect set (once per scene; /SELFTEST goes

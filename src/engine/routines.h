@@ -1,10 +1,13 @@
 // routines.h -- the engine's hot routines, chosen at run time.
 //
 // RAYCASTR.EXE carries two sets: the portable C++ ones (the reference) and
-// the 386 assembly ones (asm/cast.asm: all of GenView; asm/variants.asm: the
-// precision variants'; asm/draw.asm; asm/present.asm), which
-// must give the same bits.  The engine calls through `active_routines`;
-// /C points it at the C++ set and /SELFTEST runs both side by side.
+// the 386 assembly ones (asm/cast.asm: all of GenView; asm/dda.asm,
+// asm/fine.asm, asm/float.asm: the precision variants'; asm/draw.asm;
+// asm/present.asm), which must give the same bits.  The program's entry
+// chooses its platform's set (src/dos/main.cpp: ASM_ROUTINES, the host's
+// main: CPP_ROUTINES) and hands it to game_main; the engine calls through
+// Engine::routines, /C points it at the C++ set and /SELFTEST runs both side
+// by side.
 #pragma once
 #include "render/cast.h"
 #include "render/effects.h"
@@ -28,7 +31,4 @@ struct Routines {
     WallDrawer &wall(WallKind k) { return walls[(int)k]; }
 };
 
-extern const Routines CPP_ROUTINES;     // src/routines.cpp
-extern const Routines FAST_ROUTINES;    // the asm set in DOS (src/dos/asm_routines.cpp),
-                                        // the C++ set on the host (src/host/fast_routines.cpp)
-extern const Routines *active_routines; // what the engine calls: FAST_ROUTINES by default
+extern const Routines CPP_ROUTINES; // the C++ reference (src/engine/routines.cpp)

@@ -168,13 +168,13 @@ void frame_case(Engine *e, const Routines &ref, const Routines &test, SelftestRe
     u8 AUX *view = aux_ptr<u8>(video) + VIEW_Y * SCREEN_W + VIEW_X;
     u8 AUX *face_view = aux_ptr<u8>(video) + FACE_Y * SCREEN_W + FACE_X;
     bool has_face = e->plan.face;
-    active_routines = &ref;
+    e->routines = &ref;
     forget_fill(e);
     render_frame(e);
     e->face_drawn = 0; // present the face whether or not it changed
     present_frame(e);
     ref_view = e->view;
-    active_routines = &test;
+    e->routines = &test;
     forget_fill(e);
     render_frame(e);
     plat::bind_aux(video);
@@ -292,7 +292,7 @@ void walls_under(Engine *e, const Routines &ref, const Routines &test, SelftestR
 
 void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r)
 {
-    const Routines *was = active_routines;
+    const Routines *was = e->routines;
     Pov start = e->pov;
     u32 own = e->scene.effects;
     bool walled[WALL_KINDS] = {};
@@ -308,7 +308,7 @@ void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int c
     }
     engine_plan(e, own);
     e->pov = start;
-    active_routines = was;
+    e->routines = was;
 }
 
 Text selftest_summary(const SelftestResult &r)

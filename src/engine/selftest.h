@@ -31,7 +31,7 @@ void selftest_rays(Engine *e, const Routines &ref, const Routines &test, Selftes
 // of selftest.cpp's SETS that the engine can plan (the lit ones need the
 // colormap: Engine::room_for), with the 27 wall frames for each wall drawer
 // not yet covered.  The scene's plan is restored.  Needs video memory (mode 13h in
-// DOS); leaves active_routines as it found it.
+// DOS); leaves e->routines as it found it.
 void selftest_frames(Engine *e, const Routines &ref, const Routines &test, int count, SelftestResult *r);
 
 // "SELFTEST: 16128 rays, 60 frames, 0 mismatches"

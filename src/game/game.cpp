@@ -84,16 +84,17 @@ int batch(Engine *e, const Options &o)
     return 0;
 }
 
-// /SELFTEST: the asm routines against the C++ ones in mode 13h, then the
-// summary (and the first mismatches) in text mode; errorlevel 1 on any.
-int selftest(Engine *e)
+// /SELFTEST: the entry's routines (the asm in DOS) against the C++ ones in
+// mode 13h, then the summary (and the first mismatches) in text mode;
+// errorlevel 1 on any.
+int selftest(Engine *e, const Routines &fast)
 {
     start_video();
     plat::input_open(); // Ctrl-Break and Ctrl-C stop it
     SelftestResult r;
     r.poll = poll_break;
-    selftest_rays(e, CPP_ROUTINES, FAST_ROUTINES, &r);
-    selftest_frames(e, CPP_ROUTINES, FAST_ROUTINES, SELFTEST_FRAMES, &r);
+    selftest_rays(e, CPP_ROUTINES, fast, &r);
+    selftest_frames(e, CPP_ROUTINES, fast, SELFTEST_FRAMES, &r);
     poll_break();
     plat::input_close();
     plat::video_close();
@@ -269,12 +270,12 @@ void reserve_memory(i32 kb)
 }
 } // namespace
 
-static int run(int argc, const char **argv)
+static int run(int argc, const char **argv, const Routines &fast)
 {
     Options o;
     Text err;
     if (!parse_options(argc, argv, &o, &err)) quit(err, EXIT_USAGE);
-    if (o.cpp) active_routines = &CPP_ROUTINES;
+    engine.routines = o.cpp ? &CPP_ROUTINES : &fast;
     if (o.precision == Precision::FLOAT && !plat::has_fpu())
         quit(err.str("RAYCASTR: /P:float needs a 387"), EXIT_USAGE);
     if (o.help) {
@@ -299,7 +300,7 @@ static int run(int argc, const char **argv)
         engine.pov = Pov{o.pov_x << 16, o.pov_y << 16, o.pov_angle};
     }
     poll_break(); // a Ctrl-C or Ctrl-Break while loading
-    if (o.selftest) return selftest(&engine);
+    if (o.selftest) return selftest(&engine, fast);
     if (batch_mode) return batch(&engine, o);
     say(", \""); // the title ends with the scene's name
     say(engine.scene.name);
@@ -320,10 +321,10 @@ static int run(int argc, const char **argv)
     return 0;
 }
 
-int game_main(int argc, const char **argv)
+int game_main(int argc, const char **argv, const Routines &fast)
 {
     plat::begin();
-    int code = run(argc, argv);
+    int code = run(argc, argv, fast);
     plat::end();
     return code;
 }

@@ -1,13 +1,9 @@
-// move.h -- the POV and how the arrow keys move it: the seed's HitTest and
-// wall sliding, applied once per timer tick so speed does not depend on the
-// frame rate.
+// move.h -- how the arrow keys move the POV (render/pov.h): the seed's
+// HitTest and wall sliding, applied once per timer tick so speed does not
+// depend on the frame rate.
 #pragma once
 #include "render/cast.h"
-
-struct Pov {
-    fix16_16 x, y; // world units; the view is cast from the integer part
-    i32 angle;     // engine units, 0..1439
-};
+#include "render/pov.h"
 
 // Keys held during a tick.
 enum : u8 { IN_UP = 1, IN_DOWN = 2, IN_LEFT = 4, IN_RIGHT = 8 };

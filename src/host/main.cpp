@@ -25,5 +25,5 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    return game_main(argc, (const char **)argv);
+    return game_main(argc, (const char **)argv, CPP_ROUTINES); // no asm: the C++ set is the fast one
 }

@@ -172,7 +172,7 @@ TEST(Selftest, CatchesAWrongBlit)
     std::string log = r.first.c_str();
     EXPECT_GT(r.mismatches, 0u);
     EXPECT_NE(log.find("face blit"), std::string::npos) << log;
-    EXPECT_EQ(active_routines, &FAST_ROUTINES); // left as it was
+    EXPECT_EQ(l.e->routines, &CPP_ROUTINES); // left as it was (the last frame ran bad)
 }
 
 TEST(Selftest, CatchesWrongWallsAlone)
