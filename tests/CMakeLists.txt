@@ -72,6 +72,9 @@ endif()
 # every one caught.
 add_test(NAME asm_style COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/asm_style.sh)
 add_test(NAME asm_style_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/asm_style.sh --selftest)
+# The layers of docs/design.md: no include upward, sideways or in a cycle.
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh)
+add_test(NAME layers_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh --selftest)
 
 # ---- fuzzing (tests/fuzz): libFuzzer targets for the scene parser and the PCX
 # decoder, built by clang++ from the same core sources with ASan and UBSan.

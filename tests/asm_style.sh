@@ -2,7 +2,8 @@
 # asm_style.sh [FILE.asm ...] -- the TASM-style check of docs/asm.md: fails
 # on any NASM-only form outside asm/tasm.inc, the prelude that maps TASM's
 # words onto them.  Comments and quoted strings are not looked at.
-#   asm_style.sh                checks asm/*.asm and tests/emu/vectors.asm
+#   asm_style.sh                checks asm/*.asm, asm/*.inc but tasm.inc, and
+#                               tests/emu/*.asm and *.inc
 #   asm_style.sh --selftest     plants each banned form in a scratch file and
 #                               fails unless every one of them is caught
 set -euo pipefail
@@ -91,7 +92,7 @@ if [ "${1:-}" = "--selftest" ]; then
 fi
 
 if [ $# -eq 0 ]; then
-  set -- "$ROOT"/asm/*.asm "$ROOT"/tests/emu/vectors.asm
+  set -- "$ROOT"/asm/*.asm $(ls "$ROOT"/asm/*.inc | grep -v '/tasm\.inc$') "$ROOT"/tests/emu/*.asm "$ROOT"/tests/emu/*.inc
 fi
 if check "$@"; then
   echo "asm_style: $# files in TASM style"
