@@ -1,7 +1,7 @@
 ; draw.asm -- the 386 versions of fill_floor_ceiling, draw_walls and the
 ; effects' wall drawers (src/render/draw.cpp), bit-exact to the C++.  The
 ; frame is in GS (FRAME), the texture column in FS (AUX), as
-; src/base/seg.h binds them.
+; src/seg.h binds them.
         INCLUDE "tasm.inc"
         IDEAL
         P386

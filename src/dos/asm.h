@@ -27,7 +27,7 @@ extern volatile u8 kb_break;
 extern volatile u32 timer_ticks;
 // asm/cast.asm, asm/draw.asm, asm/present.asm: the inner loops
 void asm_gen_view(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v);
-// asm/variants.asm: the precision variants' GenViews
+// asm/dda.asm, asm/fine.asm, asm/float.asm: the precision variants' GenViews
 void asm_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v);
 void asm_view_dda(const WallMaps *w, const TrigTables AUX *t, const CameraTables *c, i32 x, i32 y, i32 angle, View *v);
 // the 387 at 53-bit precision, rounding to nearest (plat::fpu_double); the

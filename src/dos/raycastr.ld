@@ -2,8 +2,9 @@
  * nasm -t -f elf32) into a DOS MZ .EXE in the small model:
  *
  *   CS            -> .text  (<= 64 KB, IP = 0 is the start.asm stub)
- *   CS + __variants_paras -> .variants (<= 64 KB): asm/variants.asm's
- *                    GenViews, called far from their near entries in .text
+ *   CS + __variants_paras -> .variants (<= 64 KB): asm/dda.asm's,
+ *                    asm/fine.asm's and asm/float.asm's GenViews, called far
+ *                    from their near entries in .text
  *   SS = DS = ES  -> DGROUP: null guard, .rodata, .data, .bss, stack
  *   int 21h/48h   -> every larger table, texture and buffer (src/dos/)
  *

@@ -53,8 +53,9 @@ FloatFrame float_frame(i32 angle); // float.cpp
 // atan((i - 119.5) / focal).
 i32 variant_quarter_offset(int i);
 
-// The pinhole columns (built on first use, in DGROUP; asm/variants.asm
-// reads them): dda's camera factor and dda's and float's angle offset.
+// The pinhole columns (built on first use, in DGROUP; asm/dda.asm and
+// asm/float.asm read them): dda's camera factor and dda's and float's angle
+// offset.
 struct CameraTables {
     fix16_16 camera[VIEW_W]; // tan 30 * (i - 119.5) / 120, 16.16
     i16 quarter[VIEW_W];     // the nearest 1/4 degree of atan((i - 119.5) / focal)

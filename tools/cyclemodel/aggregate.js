@@ -3,9 +3,10 @@
 // the trace (a /C frame is about 270,000 instructions).
 //
 // Routines come from the link map (offsets in the code segment, and in the
-// variants' segment that follows it: asm/variants.asm, called far); code
-// executing in other segments above the program is the compiled scalers,
-// which the program generates at run time into DOS-allocated segments.
+// variants' segment that follows it: asm/dda.asm, asm/fine.asm and
+// asm/float.asm, called far); code executing in other segments above the
+// program is the compiled scalers, which the program generates at run time
+// into DOS-allocated segments.
 // Stages are *dynamic extents*: from the entry of a stage's root routine
 // until the stack pointer rises above its entry value (its return), so a
 // helper such as __divdi3 or a scaler counts for the stage that called it.
