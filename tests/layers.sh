@@ -19,21 +19,20 @@ LAYERS=":0 base:1 render:2 variants:3 engine:4 game:5 dos:6 host:6"
 # written into the build tree, not under src/: layout_check.h by tools/layout
 GENERATED="layout_check.h"
 
+# Every C++ file under src/, relative to it.
+files() { (cd "$1" && find . -type f \( -name '*.h' -o -name '*.cpp' \) | sed 's|^\./||' | sort); }
+
 # One line per quoted include: "FILE INCLUDED", both relative to src/.
 edges() {
-  local src=$1 f
-  (cd "$src" && find . -type f \( -name '*.h' -o -name '*.cpp' \) | sed 's|^\./||' | sort) |
-    while IFS= read -r f; do
-      sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$src/$f" |
-        while IFS= read -r inc; do echo "$f $inc"; done
-    done
+  local src=$1
+  files "$src" | (cd "$src" && xargs awk '
+    /^[ \t]*#[ \t]*include[ \t]*"/ { split($0, q, "\""); print FILENAME, q[2] }')
 }
 
 check() {
   local src=$1
-  edges "$src" | awk -v layers="$LAYERS" -v generated="$GENERATED" -v src="$src" '
+  { files "$src" | sed 's/^/file /'; edges "$src"; } | awk -v layers="$LAYERS" -v generated="$GENERATED" '
     function folder(p) { return p ~ /\// ? substr(p, 1, index(p, "/") - 1) : "" }
-    function exists(p) { return (system("test -f \"" src "/" p "\"") == 0) }
     BEGIN {
       n = split(layers, l, " ")
       for (i = 1; i <= n; i++) { split(l[i], kv, ":"); rank[kv[1]] = kv[2] }
@@ -41,11 +40,12 @@ check() {
       for (i = 1; i <= n; i++) gen[g[i]] = 1
       bad = 0
     }
+    $1 == "file" { exists[$2] = 1; next }
     {
       from = $1; to = $2; a = folder(from); b = folder(to)
       if (!(a in rank)) { if (!(a in told)) print "layers: src/" a "/ is in no layer (docs/design.md)"; told[a] = 1; bad = 1; next }
       if (to in gen) next
-      if (!exists(to)) { print "layers: src/" from " includes \"" to "\", no file under src/"; bad = 1; next }
+      if (!(to in exists)) { print "layers: src/" from " includes \"" to "\", no file under src/"; bad = 1; next }
       if (!(b in rank)) { print "layers: src/" from " includes src/" to ", in no layer"; bad = 1; next }
       if (a != b && rank[b] >= rank[a]) {
         print "layers: src/" from " (" (a == "" ? "src/" : a) ") includes src/" to " (" (b == "" ? "src/" : b) "): " \
