@@ -16,7 +16,6 @@ bool precision_by_name(const char *name, Precision *out)
     return false;
 }
 
-
 namespace {
 CameraTables cameras;
 bool cameras_ready = false;
