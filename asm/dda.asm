@@ -12,8 +12,9 @@
 ;    plane at right angles), so that axis's 65 boundaries lie within 65 *
 ;    2^38 / 46000 < 2^29 = FAR_LIMIT and its map border (EDGE) ends the walk
 ;    first; the other axis is looked at only while its side is smaller.
-;  * the texture column is (pov + the high dword of perp * r) & 63,
-;    the bits 16..21 of the C++'s cross without forming it.
+;  * the texture column comes from (pov + the high dword of perp * r)
+;    & 255, the bits 16..23 of the C++'s cross without forming it, less the
+;    face's start & 255 (DDA_COLUMN).
 ; No self-modifying code.
         INCLUDE "tasm.inc"
         IDEAL
@@ -35,6 +36,7 @@ units_s         dd ?                    ; 64 - (y & 63), south
 units_n         dd ?                    ; y & 63, north
 side_x          dd ?                    ; to the first x boundary
 cell0           dw ?                    ; w + (y >> 6) * 64 + (x >> 6)
+dda_w           dw ?                    ; w (a hit's cell is its pointer less w)
 dda_c           dw ?                    ; c
 dda_v           dw ?                    ; v
 view_angle      dw ?                    ; the POV's angle
@@ -110,6 +112,19 @@ ENDIF
         cmp     ecx,edx                 ; side_x >= side_y: a y boundary next
 %endmacro
 
+; dl = dda_column's col from dl = (cross >> 16) & 255 and al = (its face's
+; start) & 255: u = their difference, held to 0..63 (the C++'s u is within
+; a unit of 0..64, so modulo 256 as a signed byte it is the same).
+%macro DDA_COLUMN 0
+        sub     dl,al                   ; u = (cross >> 16) - cell * 64
+        cmp     dl,TEX-1                ; 0..63: col = u
+        jbe     short %%col
+        sar     dl,7                    ; u < 0: -1, u > 63: 0
+        not     dl                      ; u < 0: 0, u > 63: -1
+        and     dl,TEX-1                ; col = 0 or 63
+%%col:
+%endmacro
+
 ; One quadrant's walk and hits (%1: its name, %2: east 1 or west 0, %3:
 ; south 1 or north 0): the steps and the faces' offsets are constants,
 ; and each axis's loop is unrolled twice (half the taken jumps).
@@ -142,8 +157,11 @@ dda_xhit%1:
         xor     ch,ch
         mov     eax,[ray_dy]            ; edx = (perp * rdy) >> 32
         imul    esi
-        add     dl,[pov_y_lo]           ; col = (cross >> 16) & 63, cross = (y << 16) + (perp * rdy >> 16)
-        and     dl,TEX-1
+        add     dl,[pov_y_lo]           ; dl = (cross >> 16) & 255, cross = (y << 16) + (perp * rdy >> 16)
+        mov     ax,bx                   ; al = (map_y * 64) & 255: the face's start
+        sub     ax,[dda_w]
+        and     al,-CELL
+        DDA_COLUMN                      ; col = dda_column(cross, map_y)
 IF %2 = 0
         xor     dl,TEX-1                ; west: col = 63 - col
 ENDIF
@@ -156,8 +174,11 @@ dda_yhit%1:
         mov     ch,1
         mov     eax,[ray_dx]            ; edx = (perp * rdx) >> 32
         imul    esi
-        add     dl,[pov_x_lo]           ; col = (cross >> 16) & 63, cross = (x << 16) + (perp * rdx >> 16)
-        and     dl,TEX-1
+        add     dl,[pov_x_lo]           ; dl = (cross >> 16) & 255, cross = (x << 16) + (perp * rdx >> 16)
+        mov     ax,bx                   ; al = (map_x * 64) & 255: the face's start
+        sub     ax,[dda_w]
+        shl     al,6
+        DDA_COLUMN                      ; col = dda_column(cross, map_x)
 IF %3
         xor     dl,TEX-1                ; south: col = 63 - col
 ENDIF
@@ -201,7 +222,9 @@ PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:wo
         mov     cx,[word x]
         shr     cx,6
         add     ax,cx
-        add     ax,[w]
+        mov     dx,[w]                  ; dda_w = w
+        mov     [dda_w],dx
+        add     ax,dx
         mov     [cell0],ax
         mov     ax,[c]                  ; dda_c = c, dda_v = v (bp is delta_x in the loop)
         mov     [dda_c],ax

@@ -94,13 +94,17 @@ ENDP    fine_set%1
         FINE_SET 0
         FINE_SET 1
 
-; A walk's end: al = the face met (EDGE: nothing); the hit's cross = cross
-; - bias.  Returns from the walk.
+; A walk's end: al = the face met (EDGE: nothing); esi = the cross its
+; texture column is taken from (face_column): cross - bias, or the walked
+; cross where that is exactly on the line.  Returns from the walk.
 fine_hit:
         cmp     al,EDGE                 ; EDGE: nothing
         je      short fine_none
-        sub     esi,[cur_bias]          ; the hit's cross = cross - bias
-        RET
+        sub     esi,[cur_bias]          ; the hit's own cross = cross - bias, unless that
+        test    esi,CELL_FRACTION       ;   is exactly on the line: toward negative cross
+        jnz     short @@own             ;   the far end of the face below it, whose last
+        add     esi,[cur_bias]          ;   column the walked cross gives
+@@own:  RET
 fine_none:
         xor     al,al                   ; f = 0
         RET

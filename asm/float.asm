@@ -169,6 +169,7 @@ ELSE
         sub     bx,1
 ENDIF
         jb      short @@out
+        dec     [dword fl_n]            ; --cross: the far end of the face below, its last unit
 @@look: fstp    st0                     ; st0 = t, st1 = q
         mov     al,[bx+di]              ; f = map[line * line stride + k * boundary stride]
         test    al,al

@@ -22,6 +22,19 @@ i32 first_boundary(i32 units, i32 r)
     u32 q = div_64_32((u64)(u32)units << 32, m);
     return q > (u32)FAR_LIMIT ? FAR_LIMIT : (i32)q;
 }
+
+// The texture column (before the orientation) of a hit at 16.16 cross on
+// the face of cell `cell` along the wall (map_y for an X wall, map_x for a
+// Y wall): the cross's unit on that face, held to it.  The cross comes
+// from the rounded perp * r, so a hit at a face's end may land a hair past
+// it; it shows that end's column (the far end's 63, not the next face's 0),
+// as the walk found this cell's face.  (The rounding moves it well under a
+// unit: asm/dda.asm takes the difference modulo 256.)
+u8 dda_column(fix16_16 cross, i32 cell)
+{
+    i32 u = (cross >> 16) - cell * CELL;
+    return (u8)(u < 0 ? 0 : u >= TEX ? TEX - 1 : u);
+}
 } // namespace
 
 // lodev's DDA in 16.16: ray direction = dir + plane * cameraX with |dir| = 1
@@ -61,7 +74,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
                     if (f == EDGE) break;
                     perp = side_x;
                     fix16_16 cross = fits32(((i64)y << 16) + (((i64)perp * rdy) >> 16));
-                    col = (u8)((cross >> 16) & (TEX - 1));
+                    col = dda_column(cross, map_y);
                     style = f, col = east ? col : (u8)(TEX - 1 - col);
                     break;
                 }
@@ -75,7 +88,7 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
                     perp = side_y;
                     y_wall = true;
                     fix16_16 cross = fits32(((i64)x << 16) + (((i64)perp * rdx) >> 16));
-                    col = (u8)((cross >> 16) & (TEX - 1));
+                    col = dda_column(cross, map_x);
                     style = f, col = south ? (u8)(TEX - 1 - col) : col;
                     break;
                 }

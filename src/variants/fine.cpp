@@ -58,12 +58,13 @@ namespace {
 struct FineAxis {
     u8 face;
     i32 along;
-    fix16_16 cross;
+    u8 column; // the hit's unit along its face (face_column)
 };
 
 // A walk's cross: base (the POV's cross coordinate << 16) plus or minus
 // the offset, with bias -1 toward negative cross (as cast.cpp: a cross
-// exactly on a line names the cell the ray enters).
+// exactly on a line names the cell the ray enters, and its texture column
+// is that face's last, face_column).
 struct Cross {
     fix16_16 base, bias;
     bool forward;
@@ -91,7 +92,7 @@ struct BoundaryMap {
     for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
         if ((u32)cross >= CROSS_LIMIT) break;
         u8 f = m.at(k, cross);
-        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
+        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, face_column(cross, c.bias)};
         cross = c.step(cross, step);
     }
     return FineAxis{0, 0, 0};
@@ -110,7 +111,7 @@ struct BoundaryMap {
     for (i32 k = along >> 6, n = MAP_CELLS + 1; n > 0; --n, k += forward ? 1 : -1) {
         if ((u32)cross >= CROSS_LIMIT) break;
         u8 f = m.at(k, cross);
-        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, cross - c.bias};
+        if (f) return f == EDGE ? FineAxis{0, 0, 0} : FineAxis{f, k << 6, face_column(cross, c.bias)};
         rest += per.r;
         bool carry = rest >= (u32)t;
         if (carry) rest -= (u32)t;
@@ -150,11 +151,9 @@ void gen_view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32
         u8 style = 0, col = 0;
         u32 len = 0;
         if (hx.face && lx <= ly) {
-            col = (u8)((hx.cross >> 16) & (TEX - 1));
-            style = hx.face, len = lx, col = east ? col : (u8)(TEX - 1 - col);
+            style = hx.face, len = lx, col = east ? hx.column : (u8)(TEX - 1 - hx.column);
         } else if (hy.face) {
-            col = (u8)((hy.cross >> 16) & (TEX - 1));
-            style = hy.face, len = ly, col = south ? (u8)(TEX - 1 - col) : col;
+            style = hy.face, len = ly, col = south ? (u8)(TEX - 1 - hy.column) : hy.column;
         }
         bool y_wall = style && !(hx.face && lx <= ly);
         finish_column(v, i, style, col, y_wall, style ? perp_units(len, f->view_cos[i]) : 0, fine_to_quarter(a), raw);
