@@ -11,9 +11,8 @@ static const char *argv_buf[66]; // a 126-character tail has at most 63 words
 
 int dos_main()
 {
-    Far psp_block = {psp_seg, 0};
-    plat::bind_aux(psp_block);
-    const u8 AUX *psp = aux_ptr<u8>(psp_block);
+    plat::bind_aux(Far{psp_seg, 0});
+    const u8 AUX *psp = (const u8 AUX *)0;
     u8 n = psp[0x80]; // tail length, then the text
     if (n > 126) n = 126;
     for (u8 i = 0; i < n; ++i) tail[i] = (char)psp[0x81 + i];

@@ -101,8 +101,3 @@ void gen_view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 
         finish_column(v, i, style, col, y_wall, (perp + 0x8000) >> 16, qa, raw);
     }
 }
-
-void view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
-{
-    gen_view_dda(w, t, x, y, angle, v, nullptr);
-}

@@ -93,5 +93,3 @@ void gen_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, i32 *ra
     }
     plat::fpu_restore(control);
 }
-
-void view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v) { gen_view_float(w, x, y, angle, v, nullptr); }

@@ -1,6 +1,6 @@
 // variants.cpp -- the variants' names, the camera tables the pinhole
-// variants share, and the seed variant (gen_view with raw distances); fine,
-// dda and float each have their own file.
+// variants share, the seed variant (gen_view with raw distances) and the
+// routines.h slots; fine, dda and float each have their own file.
 #include "variants/variants.h"
 #include "variants/arith.h"
 
@@ -70,3 +70,14 @@ void gen_view_seed(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32
 
 // The float variant's Slice.angle (float.cpp has no tables).
 i32 variant_quarter_offset(int i) { return camera_tables()->quarter[i]; }
+
+// The routines.h slots: each variant without raw distances.
+void view_fine(const WallMaps *w, const FineTables AUX *f, i32 x, i32 y, i32 angle, View *v)
+{
+    gen_view_fine(w, f, x, y, angle, v, nullptr);
+}
+void view_dda(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle, View *v)
+{
+    gen_view_dda(w, t, x, y, angle, v, nullptr);
+}
+void view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v) { gen_view_float(w, x, y, angle, v, nullptr); }
