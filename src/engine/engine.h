@@ -3,6 +3,7 @@
 #pragma once
 #include "render/cast.h"
 #include "render/effects.h"
+#include "render/overhead.h"
 #include "render/present.h"
 #include "base/exitcode.h"
 #include "render/pov.h"
@@ -41,6 +42,7 @@ struct Engine {
     bool has_light = false;                // the frame segment holds the colormap (LIGHT_OFFSET)
     Colormap cmap = Colormap::NONE;        // what the colormap holds
     bool flat_ready = false;               // paint.flat holds the styles' flat colours (made for the first flat plan)
+    bool overhead = false;                 // the overhead map in place of the 3-D view (engine_overhead)
     // The set the stages run (routines.h): the entry's, or CPP_ROUTINES (/C).
     const Routines *routines = &CPP_ROUTINES;
 };
@@ -59,7 +61,11 @@ void engine_free(Engine *e);
 // no memory for them).
 bool engine_precision(Engine *e, Precision p, Text *err);
 
-void render_frame(Engine *e);   // GenView + DrawFrame into ScreenBuffer
+// The overhead map (Tab, /MAP) on or off: render_frame draws it instead of
+// the walls while it is on; off, the next frame is drawn and presented whole.
+void engine_overhead(Engine *e, bool on);
+
+void render_frame(Engine *e);   // GenView + DrawFrame (or the overhead map) into ScreenBuffer
 void forget_fill(Engine *e);    // the ScreenBuffer is not known: fill every column, present it whole
 void present_frame(Engine *e);  // ScreenBuffer + face onto the screen
 void present_screen(Engine *e); // layout, then present_frame
