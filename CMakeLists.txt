@@ -21,20 +21,22 @@ set(CORE_SOURCES
     src/render/effects.cpp
     src/render/present.cpp
     src/render/overhead.cpp
-    src/render/routines.cpp
-    src/render/selftest.cpp
+    src/engine/routines.cpp
+    src/engine/selftest.cpp
     src/game/move.cpp
     src/game/options.cpp
     src/game/replay.cpp
-    src/render/engine.cpp
+    src/engine/engine.cpp
     src/game/game.cpp
     src/game/report.cpp
-    src/variants/variants.cpp)
+    src/variants/variants.cpp
+    src/variants/fine.cpp
+    src/variants/dda.cpp)
 # Compiled for the 387 in RAYCASTR.EXE (cmake/dos.cmake FLOAT): /P:float.
 set(FLOAT_SOURCES src/variants/float.cpp)
 
 # ---- host ------------------------------------------------------------------
-add_library(rc_core STATIC ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
+add_library(rc_core STATIC ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp)
 target_include_directories(rc_core PUBLIC src)
 target_compile_options(rc_core PRIVATE -Wall -Wextra)
 add_executable(raycastr-host src/host/main.cpp)
@@ -47,7 +49,7 @@ add_subdirectory(tools/accuracy)
 include(cmake/dos.cmake)
 # Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
-    src/render/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/dos/fault.cpp)
+    src/engine/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/dos/fault.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS
@@ -55,8 +57,8 @@ set(RAYCASTR_DOS
     COLD ${DOS_COLD}
     NOBUILTIN src/dos/rt.cpp
     FLOAT ${FLOAT_SOURCES}
-    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/variants.asm asm/draw.asm asm/present.asm
-        asm/overhead.asm)
+    ASM asm/start.asm asm/keyboard.asm asm/timer.asm asm/cast.asm asm/dda.asm asm/fine.asm asm/float.asm asm/draw.asm
+        asm/present.asm asm/overhead.asm)
 dos_executable(NAME RAYCASTR.EXE ${RAYCASTR_DOS})
 # Benchmark-only builds with another view size (docs/performance.md): the
 # same program, one table step per column, the view centred on the screen.

@@ -3,9 +3,10 @@
  *
  *   CS            -> .text  (<= 64 KB, IP = 0 is the start.asm stub)
  *   CS + __variants_paras -> .variants (<= 64 KB): the GenViews of
- *                    asm/cast.asm and asm/variants.asm and the overhead
- *                    map (src/render/overhead.cpp), called far from their
- *                    near entries in .text
+ *                    asm/cast.asm, asm/dda.asm, asm/fine.asm and
+ *                    asm/float.asm and the overhead map
+ *                    (src/render/overhead.cpp), called far from their near
+ *                    entries in .text
  *   SS = DS = ES  -> DGROUP: null guard, .rodata, .data, .bss, stack
  *   int 21h/48h   -> every larger table, texture and buffer (src/dos/)
  *

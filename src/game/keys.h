@@ -4,7 +4,7 @@
 // Pause has no make code of its own (E1 1D 45 E1 9D C5): the handler marks
 // it pressed under PAUSE, E0 45, a code no key sends.
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 namespace key {
 constexpr u8 ESC = 0x01, MINUS = 0x0C, PLUS = 0x0D, TAB = 0x0F, CTRL = 0x1D, LSHIFT = 0x2A, COMMA = 0x33, PERIOD = 0x34,

@@ -1,13 +1,9 @@
-// move.h -- the POV and how the keys move it: the seed's HitTest and wall
-// sliding, applied once per timer tick so speed does not depend on the frame
-// rate; the mouse's turn once per frame.
+// move.h -- how the keys move the POV (render/pov.h): the seed's HitTest
+// and wall sliding, applied once per timer tick so speed does not depend on
+// the frame rate; the mouse's turn once per frame.
 #pragma once
 #include "render/cast.h"
-
-struct Pov {
-    fix16_16 x, y; // world units; the view is cast from the integer part
-    i32 angle;     // engine units, 0..1439
-};
+#include "render/pov.h"
 
 // Keys held during a tick: walk, turn, strafe (sideways, the view's angle
 // kept), run (every step and turn twice).
