@@ -3,7 +3,7 @@
 // host unit tests (tests/unit/test_fault.cpp) can try every case, the ones
 // neither emulator raises included.
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 // The bytes at the interrupted CS:IP that dispatch copies for fault_action.
 constexpr int FAULT_CODE_LEN = 16;
