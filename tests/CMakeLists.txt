@@ -144,6 +144,13 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_screenshot COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/screenshot.js
       ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/screen-diff)
   set_tests_properties(emu_screenshot PROPERTIES TIMEOUT 60 LABELS emu)
+  # Every tool under tools/ answers --help, -h and an unknown option
+  # (tests/tools/help.js finds them); the long ones end their emulators and
+  # tmux servers on SIGINT/SIGTERM (exit 77 = dosbox-debug, tmux or dosbox missing).
+  add_test(NAME tools_help COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/help.js)
+  set_tests_properties(tools_help PROPERTIES TIMEOUT 600)
+  add_test(NAME emu_tools_interrupt COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/interrupt.js ${CMAKE_BINARY_DIR})
+  set_tests_properties(emu_tools_interrupt PROPERTIES TIMEOUT 900 LABELS emu SKIP_RETURN_CODE 77)
   # The release archive (cmake/dist.cmake), built first by the dist_zip fixture.
   if(TARGET dist)
     add_test(NAME dist_zip COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target dist)

@@ -70,9 +70,16 @@ run_tests() {
   cd "$BUILD" && exec ctest --output-on-failure -j2
 }
 
-case "${1:-}" in
+USAGE="usage: tools/dev.sh run|test|web
+  run   install what is missing, build RAYCASTR.EXE and data/, play it
+  test  the same install, build everything, run every test (ctest -j2)
+  web   the same install, build build/web/, serve it on 127.0.0.1:8000 (PORT=n: another)"
+
+[ $# -eq 1 ] || { echo "tools/dev.sh: one command wanted" >&2; echo "$USAGE" >&2; exit 1; }
+case "$1" in
   run) install_missing; install_harness; build_run; run ;;
   test) install_missing; install_harness; build; run_tests ;;
   web) install_missing; install_harness; web ;;
-  *) echo "usage: tools/dev.sh run|test|web" >&2; exit 2 ;;
+  -h|--help) echo "$USAGE" ;;
+  *) echo "tools/dev.sh: no command $1" >&2; echo "$USAGE" >&2; exit 1 ;;
 esac

@@ -4,7 +4,7 @@
 Deterministic: the maps are laid out from rectangles below, so rerunning the
 script reproduces the committed files byte for byte.  Each map is checked
 before it is written: every open cell is reachable from the start.
-Usage: tools/mkscenes.py [data-dir]
+Usage: tools/mkscenes.py [DATA_DIR] (--help: the usage)
 """
 import os
 import sys
@@ -211,8 +211,23 @@ def hard():
     return scene_text(header, "Hard cases", (30, 17, 0), "textures floorceil face", m)
 
 
+USAGE = """usage: tools/mkscenes.py [DATA_DIR]
+Writes the shipped scenes (FIG1.SCN, DEMO.SCN, HARD.SCN, DEMO*.SCN) into
+DATA_DIR (default: data/ beside tools/)."""
+
+
+def arguments(argv):
+    """The output directory; -h/--help: usage, exit 0; anything else wrong: exit 1."""
+    if argv[:1] in (["-h"], ["--help"]):
+        print(USAGE)
+        sys.exit(0)
+    if len(argv) > 1 or (argv and argv[0].startswith("-")):
+        sys.exit(f"mkscenes.py: {'unknown option ' + argv[0] if argv[0].startswith('-') else 'one DATA_DIR at most'}\n{USAGE}")
+    return argv[0] if argv else os.path.join(os.path.dirname(__file__), "..", "data")
+
+
 def main():
-    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "data")
+    out = arguments(sys.argv[1:])
     demo_text, demo_map = demo()
     scenes = [("FIG1.SCN", fig1()), ("DEMO.SCN", demo_text), ("HARD.SCN", hard())]
     scenes += [(name, demo_set(name, what, fx, demo_map)) for name, what, fx in DEMO_SETS]

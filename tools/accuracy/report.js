@@ -6,27 +6,45 @@
 //      model (tools/cyclemodel/report.js --args)
 //   3. raycastr-host /SHOT of the crop frame per variant; error columns marked in red
 //   4. the error-against-f/s plots (gnuplot, pngcairo)
-// usage: node tools/accuracy/report.js [--build DIR] [--frames N] [--no-bench]
-//   --no-bench: the f/s of docs/accuracy/bench.json (the last measured)
-//   --only NAME: measure that variant again, the others from bench.json
 "use strict";
 const fs = require("fs");
 const path = require("path");
 const { execFileSync } = require("child_process");
 const root = path.resolve(__dirname, "../..");
 const harness = require(path.join(root, "tools/harness/lib"));
+const cli = require(path.join(root, "tools/harness/lib/cli"));
 
-const arg = (name, dflt) => { const i = process.argv.indexOf(name); return i > 0 ? process.argv[i + 1] : dflt; };
-const build = path.resolve(arg("--build", path.join(root, "build")));
-const frames = +arg("--frames", "0"); // 0: the whole /BENCH walk (678 frames), as the cycle model traces
+const USAGE = `usage: node tools/accuracy/report.js [--build DIR] [--frames N] [--no-bench | --only NAME] [--out DIR]
+Regenerates DIR/accuracy.md and DIR/accuracy/*.png (default DIR: docs/) from
+the build in --build (default build/): the accuracy suite, then /BENCH per
+variant in DOSBox-X and on the 386SX-20 cycle model (dosbox-debug traces).
+  --frames N   /BENCH /FRAMES:N (default 0: the whole 678-frame walk)
+  --no-bench   the f/s of docs/accuracy/bench.json (the last measured)
+  --only NAME  measure variant NAME again, the others from bench.json`;
 const VARIANTS = ["seed", "fine", "dda", "float"];
-const outDir = path.join(root, "docs/accuracy");
+const { values: opt } = cli.parse(USAGE, { options: {
+  build: { type: "string", default: path.join(root, "build") }, frames: { type: "string", default: "0" },
+  "no-bench": { type: "boolean", default: false }, only: { type: "string" },
+  out: { type: "string", default: path.join(root, "docs") } } });
+if (opt.only && !VARIANTS.includes(opt.only)) cli.fail(USAGE, `no variant ${opt.only} (${VARIANTS.join(", ")})`);
+if (!/^\d+$/.test(opt.frames)) cli.fail(USAGE, `--frames ${opt.frames} is not a count`);
+const build = path.resolve(opt.build);
+const frames = +opt.frames; // 0: the whole /BENCH walk (678 frames), as the cycle model traces
+const docDir = path.resolve(opt.out), outDir = path.join(docDir, "accuracy");
+const ACCURACY = path.join(build, "tools/accuracy/accuracy");
+for (const f of [ACCURACY, path.join(build, "RAYCASTR.EXE"), path.join(build, "raycastr-host")])
+  if (!fs.existsSync(f)) cli.fail(USAGE, `no ${f}: build first (cmake --build build)`);
 fs.mkdirSync(outDir, { recursive: true });
 
 // ---- 1. accuracy ------------------------------------------------------------
-const suite = execFileSync(path.join(build, "tools/accuracy/accuracy"), ["--suite", path.join(root, "data")], { encoding: "utf8" }).trim();
-const acc = JSON.parse(execFileSync(path.join(build, "tools/accuracy/accuracy"), [path.join(root, "data")], { encoding: "utf8" }));
-const [fx, fy, fdeg] = acc.frame;
+// The suite's table, the error figures and the crop frame's POV; the tool
+// runs as a child that ends with this process (cli.js).
+let suite, acc, fx, fy, fdeg;
+async function accuracy() {
+  suite = (await cli.output(ACCURACY, ["--suite", path.join(root, "data")])).trim();
+  acc = JSON.parse(await cli.output(ACCURACY, [path.join(root, "data")]));
+  [fx, fy, fdeg] = acc.frame;
+}
 
 // ---- 2. bench ---------------------------------------------------------------
 // One variant on one path ("asm": the default, "C++": /C) on both meters.
@@ -39,11 +57,13 @@ async function bench(v, sw) {
   if (!fps || !cast) throw new Error(`${v}${sw}: no report: ${r.lines.join(" | ")}`);
   return { fps: +fps[1], cast: +cast[1] };
 }
-function model(v, sw) {
+// The cycle model runs as a child that ends its tmux servers when this one is interrupted.
+async function model(v, sw) {
   const json = path.join(build, `accuracy_model_${v}${sw.replace(/\W/g, "")}.json`);
-  execFileSync("node", [path.join(root, "tools/cyclemodel/report.js"), "--exe", path.join(build, "RAYCASTR.EXE"),
+  const status = await cli.run(process.execPath, [path.join(root, "tools/cyclemodel/report.js"), "--exe", path.join(build, "RAYCASTR.EXE"),
     "--data", path.join(build, "data"), "--map", path.join(build, "dos/RAYCASTR.EXE.map"), "--args", `/P:${v}${sw}`, "--json", json],
   { stdio: ["ignore", "ignore", "inherit"] });
+  if (status !== 0) throw new Error(`tools/cyclemodel/report.js --args /P:${v}${sw}: exit ${status}`);
   return +JSON.parse(fs.readFileSync(json)).machines["386SX-20"].fps.toFixed(2);
 }
 
@@ -105,18 +125,19 @@ function plot(cost, err, file, ylabel) {
 
 // ---- the document -------------------------------------------------------------
 async function main() {
+  await accuracy();
   let cost = {};
-  const cache = path.join(outDir, "bench.json"), only = arg("--only", null);
-  if ((process.argv.includes("--no-bench") || only) && fs.existsSync(cache)) cost = JSON.parse(fs.readFileSync(cache));
-  if (!process.argv.includes("--no-bench")) {
+  const cache = path.join(root, "docs/accuracy/bench.json"), only = opt.only;
+  if ((opt["no-bench"] || only) && fs.existsSync(cache)) cost = JSON.parse(fs.readFileSync(cache));
+  if (!opt["no-bench"]) {
     for (const v of VARIANTS.filter((n) => !only || n === only)) {
       cost[v] = {};
       for (const [p, sw] of Object.entries(PATHS)) {
-        cost[v][p] = { ...(await bench(v, sw)), model: model(v, sw) };
+        cost[v][p] = { ...(await bench(v, sw)), model: await model(v, sw) };
         console.error(`${v} ${p}: ${cost[v][p].fps} f/s (cast ${cost[v][p].cast} ms), 386SX-20 model ${cost[v][p].model} f/s`);
       }
     }
-    fs.writeFileSync(cache, JSON.stringify(cost, null, 1) + "\n");
+    fs.writeFileSync(path.join(outDir, "bench.json"), JSON.stringify(cost, null, 1) + "\n");
   }
   for (const v of VARIANTS) crop(v, acc.marks[v]);
   plot(cost, (v) => acc.variants[v].dist_max, "error_vs_fps.png", "max distance error (units)");
@@ -145,7 +166,7 @@ async function main() {
     .replace("@HARD_POVS@", acc.hard_povs).replace("@COLUMNS@", acc.variants.seed.columns).replace(/@FRAMES@/g, frames)
     .replace(/@FRAME@/g, `${fx},${fy},${fdeg}`)
     .replace("@MARKS@", VARIANTS.map((v) => `\`${v}\` ${acc.marks[v].length}`).join(", "));
-  fs.writeFileSync(path.join(root, "docs/accuracy.md"), doc);
-  console.error("wrote docs/accuracy.md and docs/accuracy/*.png");
+  fs.writeFileSync(path.join(docDir, "accuracy.md"), doc);
+  console.error(`wrote ${path.join(docDir, "accuracy.md")} and ${outDir}/*.png`);
 }
 main().catch((e) => { console.error(e.message); process.exit(1); });

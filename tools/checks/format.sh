@@ -2,6 +2,14 @@
 # format.sh -- fails when a C++ file under src/, tools/ or tests/ differs from
 # what clang-format makes of it with the project's .clang-format.
 set -euo pipefail
+USAGE="usage: tools/checks/format.sh
+Lists each C++ file under src/, tools/ and tests/ that clang-format (\$CLANG_FORMAT,
+else clang-format-14 or clang-format) would change; exit 1 if any."
+case "${1-}" in
+  -h|--help) echo "$USAGE"; exit 0 ;;
+  "") ;;
+  *) echo "format.sh: no option $1" >&2; echo "$USAGE" >&2; exit 1 ;;
+esac
 cd "$(dirname "$0")/../.."
 CF=${CLANG_FORMAT:-$(command -v clang-format-14 || command -v clang-format)}
 bad=0

@@ -17,15 +17,17 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const readline = require("readline");
-const { execFileSync, spawnSync } = require("child_process");
+const { execFile, execFileSync, spawnSync } = require("child_process");
 const { driveFiles } = require("../harness/lib/files");
 const { Aggregator, parseLine } = require("./aggregate");
+const { onInterrupt } = require("../harness/lib/cli");
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-const LIVE = new Set();   // tmux sockets of traces still running, for killAll
+const LIVE = new Map();   // tmux socket -> { fifo, pid } of each trace still running, for killAll
 
-// Ends every trace this process started (its own tmux servers only).
-function killAll() { for (const s of LIVE) spawnSync("tmux", ["-L", s, "kill-server"]); }
+// Ends every trace this process started (its own tmux servers only); also
+// on SIGINT/SIGTERM (cli.js), since a tmux server outlives its client.
+function killAll() { for (const [sock, t] of LIVE) end(sock, t); }
 
 function haveDosboxDebug() {
   return spawnSync("sh", ["-c", "command -v dosbox-debug && command -v tmux"]).status === 0;
@@ -37,8 +39,13 @@ function haveDosboxDebug() {
 async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeoutMs = 1800000, onProgress }) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "cyclemodel-"));
   const sock = `cyclemodel-${process.pid}-${path.basename(dir)}`;
-  const tmux = (...a) => execFileSync("tmux", ["-L", sock, ...a], { encoding: "utf8" });
-  LIVE.add(sock);
+  // tmux commands run asynchronously, so that SIGINT/SIGTERM (cli.js) are
+  // handled while one waits for its server.
+  const tmux = (...a) => new Promise((resolve, reject) => execFile("tmux", ["-L", sock, ...a], { encoding: "utf8", timeout: 30000 },
+    (e, out) => (e ? reject(new Error(`tmux ${a[0]}: ${e.message}`)) : resolve(out))));
+  const live = { fifo: path.join(dir, "LOGCPU.TXT"), pid: 0 }, fifo = live.fifo;
+  LIVE.set(sock, live);
+  const forget = onInterrupt(() => end(sock, live));
   try {
     for (const f of driveFiles(exe, data)) {
       fs.mkdirSync(path.dirname(path.join(dir, f.path)), { recursive: true });
@@ -48,13 +55,14 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
     fs.writeFileSync(path.join(dir, "dbg.conf"),
       "[cpu]\ncore=normal\ncputype=386\ncycles=fixed 3000\n[mixer]\nnosound=true\n[speaker]\npcspeaker=false\n" +
       `[autoexec]\nmount c "${dir}"\nc:\ndebug ${program} ${args}\n`);
-    execFileSync("mkfifo", [path.join(dir, "LOGCPU.TXT")]);
-    tmux("new-session", "-d", "-x", "200", "-y", "50", "-s", "t",
+    execFileSync("mkfifo", [fifo]);
+    await tmux("new-session", "-d", "-x", "200", "-y", "50", "-s", "t",
       `cd '${dir}' && SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy exec dosbox-debug -conf dbg.conf`);
+    live.pid = Number(await tmux("display-message", "-p", "#{pid}"));
     // Stopped at the entry: the register overview shows the program's CS.
     let screen = "", progCS = null;
     for (const t0 = Date.now(); Date.now() - t0 < 30000; await sleep(200)) {
-      screen = tmux("capture-pane", "-p", "-t", "t");
+      screen = await tmux("capture-pane", "-p", "-t", "t");
       const m = screen.match(/CS=([0-9A-F]{4}) +EIP=00000000/);
       if (m && screen.includes("TYPE HELP")) { progCS = parseInt(m[1], 16); break; }
     }
@@ -63,21 +71,35 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
     if (agg.markAddr === null) throw new Error("no render_frame in the link map");
     const seg = progCS.toString(16).toUpperCase().padStart(4, "0");
     const keys = (...k) => tmux("send-keys", "-t", "t", ...k);
-    const line = (text) => { keys("-l", text); keys("Enter"); };
-    const reading = read(path.join(dir, "LOGCPU.TXT"), agg, { mode, frames, onProgress }, timeoutMs);
-    line(`BP ${seg}:${agg.markAddr.toString(16).toUpperCase()}`);
+    const line = async (text) => { await keys("-l", text); await keys("Enter"); };
+    const reading = read(fifo, agg, { mode, frames, onProgress }, timeoutMs);
+    await line(`BP ${seg}:${agg.markAddr.toString(16).toUpperCase()}`);
     if (mode === "frames") {
       for (let i = 0; i <= skip; i++) await nextFrame(tmux, keys, i > 0);
-      line("BPDEL *");
+      await line("BPDEL *");
     }
-    line("LOGL FFFFFFF");
+    await line("LOGL FFFFFFF");
     await reading;
     return agg;
   } finally {
-    spawnSync("tmux", ["-L", sock, "kill-server"]);
+    end(sock, live);
     LIVE.delete(sock);
+    forget();
     fs.rmSync(dir, { recursive: true, force: true });
   }
+}
+
+// Ends a trace: its tmux server (and with it the dosbox-debug in its pane;
+// by pid, so no tmux client waits on a busy server), then the pipe's pending
+// open, if DOSBox never opened it for writing: a reader's open() blocks in a
+// worker thread until a writer comes, and the process could not exit while
+// it waits.
+function end(sock, { fifo, pid }) {
+  if (pid) try { process.kill(pid, "SIGTERM"); } catch { /* already gone */ }
+  else spawnSync("tmux", ["-L", sock, "kill-server"], { timeout: 10000 });
+  try {
+    fs.closeSync(fs.openSync(fifo, fs.constants.O_WRONLY | fs.constants.O_NONBLOCK));
+  } catch { /* no reader waiting (ENXIO), or no pipe yet */ }
 }
 
 // Runs to the next stop at the breakpoint and waits for it: the cycle
@@ -89,11 +111,11 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
 // very next frame.
 async function nextFrame(tmux, keys, atBreakpoint) {
   const cycles = (screen) => (screen.match(/ESP=[0-9A-F]{8} +(\d+)/) || [])[1];
-  const before = cycles(tmux("capture-pane", "-p", "-t", "t"));
-  if (atBreakpoint) keys("F11");
-  keys("F5");
+  const before = cycles(await tmux("capture-pane", "-p", "-t", "t"));
+  if (atBreakpoint) await keys("F11");
+  await keys("F5");
   for (const t0 = Date.now(); Date.now() - t0 < 60000; await sleep(10)) {
-    const screen = tmux("capture-pane", "-p", "-t", "t");
+    const screen = await tmux("capture-pane", "-p", "-t", "t");
     const now = cycles(screen);
     if (now && Number(now) - Number(before || 0) > 1000 && !screen.includes("(Running)")) return; // not F11's step
   }

@@ -10,8 +10,15 @@
 const fs = require("fs");
 const path = require("path");
 
+const cli = require("../harness/lib/cli");
+
 const ROOT = path.join(__dirname, "../..");
-const [build = path.join(ROOT, "build"), doc = path.join(ROOT, "docs/reliability.md")] = process.argv.slice(2);
+const USAGE = `usage: node tools/reliability/table.js [BUILD_DIR] [DOC]
+Writes the attack table of DOC (default docs/reliability.md) from
+BUILD_DIR/reliability/*.json (default build/), which the emulator tests write:
+  ctest -R 'emu_(badinput|badpcx|badargs|hostile|ctrlbreak|reserve|fault|critical)'`;
+const { positionals } = cli.parse(USAGE, { positionals: [0, 2] });
+const [build = path.join(ROOT, "build"), doc = path.join(ROOT, "docs/reliability.md")] = positionals;
 const BEGIN = "<!-- ATTACK TABLE: written by node tools/reliability/table.js from build/reliability/*.json -->";
 const END = "<!-- END OF ATTACK TABLE -->";
 
@@ -46,12 +53,13 @@ function section(runs) {
 
 function main() {
   const dir = path.join(build, "reliability");
-  const runs = fs.readdirSync(dir).filter((f) => f.endsWith(".json")).sort()
-    .map((f) => JSON.parse(fs.readFileSync(path.join(dir, f), "utf8")));
-  if (!runs.length) throw new Error(`no results in ${dir}: run the emulator tests first`);
+  const found = fs.existsSync(dir) ? fs.readdirSync(dir).filter((f) => f.endsWith(".json")).sort() : [];
+  if (!found.length) cli.fail(USAGE, `no results in ${dir}: run the emulator tests first`);
+  const runs = found.map((f) => JSON.parse(fs.readFileSync(path.join(dir, f), "utf8")));
+  if (!fs.existsSync(doc)) cli.fail(USAGE, `no ${doc}`);
   const text = fs.readFileSync(doc, "utf8");
   const a = text.indexOf(BEGIN), b = text.indexOf(END);
-  if (a < 0 || b < a) throw new Error(`${doc} has no ATTACK TABLE markers`);
+  if (a < 0 || b < a) cli.fail(USAGE, `${doc} has no ATTACK TABLE markers`);
   fs.writeFileSync(doc, `${text.slice(0, a + BEGIN.length)}\n${section(runs)}\n${text.slice(b)}`);
   console.log(`${doc}: ${runs.length} tests, ${runs.reduce((n, r) => n + r.cases.length, 0)} cases`);
 }

@@ -56,15 +56,30 @@ function start(root, port = 0) {
   });
 }
 
+// The command line.  The page's folder ships this file alone (build/web/,
+// RAYCASTR-WEB.ZIP), so it parses its own: -h/--help usage on stdout, exit 0;
+// anything else wrong: the reason and usage on stderr, exit 1.
+const USAGE = `usage: node serve.js [ROOT] [--port N]
+Serves ROOT (default: this file's folder) on 127.0.0.1, port N (0 or none:
+a free one), until Ctrl-C.`;
+function options(argv) {
+  const refuse = (why) => { process.stderr.write(`serve.js: ${why}\n${USAGE}\n`); process.exit(1); };
+  let r;
+  try {
+    r = require("util").parseArgs({ args: argv, allowPositionals: true, strict: true,
+      options: { port: { type: "string", default: "0" }, help: { type: "boolean", short: "h" } } });
+  } catch (e) { refuse(e.message.replace(/\. To specify a positional.*$/s, "")); }
+  if (r.values.help) { process.stdout.write(`${USAGE}\n`); process.exit(0); }
+  const port = Number(r.values.port);
+  if (!/^\d+$/.test(r.values.port) || port > 65535) refuse(`--port ${r.values.port} is not a port number`);
+  if (r.positionals.length > 1) refuse("one ROOT at most");
+  const root = r.positionals[0] ?? __dirname;
+  if (!fs.existsSync(path.join(root, "index.html"))) refuse(`${root} has no index.html`);
+  return { port, root };
+}
+
 if (require.main === module) {
-  const args = process.argv.slice(2);
-  const at = args.indexOf("--port");
-  const port = at >= 0 ? Number(args.splice(at, 2)[1]) : 0;
-  const root = args[0] ?? __dirname;
-  if (!fs.existsSync(path.join(root, "index.html"))) {
-    console.error(`serve.js: ${root} has no index.html`);
-    process.exit(2);
-  }
+  const { port, root } = options(process.argv.slice(2));
   start(root, port).then((server) => {
     console.log(`serving ${path.resolve(root)} at ${server.url}  (Ctrl-C stops)`);
     const stop = () => { server.close(() => process.exit(0)); server.closeAllConnections(); };

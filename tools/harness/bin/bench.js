@@ -11,11 +11,16 @@
 "use strict";
 const fs = require("fs");
 const path = require("path");
-const { parseArgs } = require("util");
 const harness = require("../lib");
+const cli = require("../lib/cli");
 
 const ROOT = path.resolve(__dirname, "../../..");
 const STAGES = ["Cast", "Fill", "Walls", "Present"];
+const USAGE = `usage: node tools/harness/bin/bench.js [--exe build/RAYCASTR.EXE] [--blittest build/BLITTEST.EXE]
+       [--data build/data] [--out docs/performance.md] [--cyclemodel]
+The /BENCH, view-distance, view-size and BLITTEST runs in DOSBox-X (cputype=386,
+fixed cycles), written between the generated markers of --out (about 10 min);
+--cyclemodel then also runs tools/cyclemodel/report.js for the same file.`;
 
 function parseReport(lines) {
   const num = (re) => { const m = lines.map((l) => re.exec(l)).find(Boolean); return m ? Number(m[1]) : null; };
@@ -67,7 +72,7 @@ async function blittest(o) {
 }
 
 async function main() {
-  const { values: o } = parseArgs({
+  const { values: o } = cli.parse(USAGE, {
     options: {
       exe: { type: "string", default: path.join(ROOT, "build/RAYCASTR.EXE") },
       blittest: { type: "string", default: path.join(ROOT, "build/BLITTEST.EXE") },
@@ -135,9 +140,9 @@ ${blit}
   fs.writeFileSync(o.out, marked.test(doc) ? doc.replace(marked, generated) : `${doc}\n${generated}\n`);
   console.log(generated);
   if (o.cyclemodel) {
-    const r = require("child_process").spawnSync(process.execPath, [path.join(ROOT, "tools/cyclemodel/report.js"),
+    const status = await cli.run(process.execPath, [path.join(ROOT, "tools/cyclemodel/report.js"),
       "--exe", o.exe, "--data", o.data, "--out", o.out], { stdio: "inherit" });
-    if (r.status !== 0) throw new Error("tools/cyclemodel/report.js failed");
+    if (status !== 0) throw new Error("tools/cyclemodel/report.js failed");
   }
 }
 

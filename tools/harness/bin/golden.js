@@ -13,11 +13,16 @@ const fs = require("fs");
 const path = require("path");
 const { execFileSync } = require("child_process");
 const harness = require("../lib");
-const { goldenArgs } = require("../lib/goldenargs");
+const { goldenArgs, OPTIONS } = require("../lib/goldenargs");
 const { writeDiffPage } = require("../lib/diffpage");
 
 const ROOT = path.resolve(__dirname, "../../..");
 const GOLDEN = path.join(ROOT, "tests/golden");
+const USAGE = `usage: node tools/harness/bin/golden.js host|dos|update [options]
+  host    raycastr-host's frames against tests/golden (a change detector)
+  dos     RAYCASTR.EXE's frames in an emulator against the same files
+  update  re-render tests/golden with raycastr-host, list what changed
+${OPTIONS} (default build/golden-diff)`;
 
 function povs() {
   return fs.readFileSync(path.join(GOLDEN, "povs.txt"), "utf8").split("\n")
@@ -72,10 +77,9 @@ function update(o) {
 }
 
 async function main() {
-  const { mode, o } = goldenArgs(ROOT, "golden-diff");
+  const { mode, o } = goldenArgs(ROOT, "golden-diff", USAGE);
   const t0 = Date.now();
   if (mode === "update") return update(o);
-  if (mode !== "host" && mode !== "dos") throw new Error("usage: golden.js host|dos|update [options]");
   let ok = true;
   if (mode === "host") {
     const tmp = fs.mkdtempSync(path.join(require("os").tmpdir(), "golden-"));

@@ -15,7 +15,7 @@ const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
 const harness = require("../lib");
-const { goldenArgs } = require("../lib/goldenargs");
+const { goldenArgs, OPTIONS } = require("../lib/goldenargs");
 const { writeDiffPage } = require("../lib/diffpage");
 const { inBox } = require("../lib/screen");
 
@@ -23,6 +23,11 @@ const ROOT = path.resolve(__dirname, "../../..");
 const PLAY = path.join(ROOT, "tests/golden/play");
 const EVERY = 50;
 const FACE = { x: 266, y: 133, w: 50, h: 45 };
+const USAGE = `usage: node tools/harness/bin/playback.js host|dos|update [options]
+  host    raycastr-host's playback of tests/golden/play/DEMO.RCR against its dumps
+  dos     the same in an emulator, and each dump against the host's /SHOT
+  update  re-make the dumps with raycastr-host, list what changed
+${OPTIONS} (default build/playback-diff)`;
 const ARGS = (rec) => [`/PLAY:${rec}`, `/DUMP:${EVERY}`, "/LOG:PLAY.LOG"];
 
 // raycastr-host takes DOS-style switches, so paths are relative to its cwd.
@@ -77,7 +82,7 @@ function shotsOfLog(o, log, names) {
 }
 
 async function main() {
-  const { mode, o } = goldenArgs(ROOT, "playback-diff");
+  const { mode, o } = goldenArgs(ROOT, "playback-diff", USAGE);
   const t0 = Date.now();
   const failures = [];
   const check = (ok, what) => { console.log(`${ok ? "ok  " : "FAIL"} ${what}`); if (!ok) failures.push(what); };
@@ -89,7 +94,6 @@ async function main() {
     }
     return;
   }
-  if (mode !== "host" && mode !== "dos") throw new Error("usage: playback.js host|dos|update [options]");
   const want = golden(), names = Object.keys(want);
   check(names.length >= 15, `${names.length} golden dumps (every ${EVERY}th of the recording's frames)`);
   const got = mode === "host" ? playHost(o) : await playDos(o);

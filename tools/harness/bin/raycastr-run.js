@@ -4,10 +4,10 @@
 "use strict";
 const fs = require("fs");
 const path = require("path");
-const { parseArgs } = require("util");
 const harness = require("../lib");
+const cli = require("../lib/cli");
 
-const USAGE = `usage: raycastr-run --exe RAYCASTR.EXE [--data DIR] [--args "/FRAMES:30"]
+const USAGE = `usage: node tools/harness/bin/raycastr-run.js --exe RAYCASTR.EXE [--data DIR] [--args "/FRAMES:30"]
   [--emulator dosbox-x|dosbox074] [--cputype 386] [--cycles "fixed 3000"]
   [--keys script.json | --keys '[{"wait":2000},{"hold":"ESC"}]']
   [--shot final.png] [--get NAME[=HOSTFILE]]... [--timeout SECONDS] [--quiet]
@@ -16,17 +16,16 @@ shot step's name is the PNG file it is saved to.  --get SHOT.PCX=out.png
 converts a PCX to PNG.  Exits 0 when the run completed (whatever errorlevel).`;
 
 function options() {
-  const { values } = parseArgs({
+  const { values } = cli.parse(USAGE, {
     options: {
       exe: { type: "string" }, data: { type: "string" }, args: { type: "string", default: "" },
       emulator: { type: "string", default: "dosbox-x" }, cputype: { type: "string", default: "386" },
       cycles: { type: "string", default: "fixed 3000" }, keys: { type: "string" },
       shot: { type: "string" }, get: { type: "string", multiple: true, default: [] },
       timeout: { type: "string", default: "60" }, quiet: { type: "boolean", default: false },
-      help: { type: "boolean", default: false },
     },
   });
-  if (values.help || !values.exe) { console.error(USAGE); process.exit(values.help ? 0 : 2); }
+  if (!values.exe) cli.fail(USAGE, "--exe is required");
   return values;
 }
 

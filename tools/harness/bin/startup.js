@@ -5,11 +5,14 @@
 //   node tools/harness/bin/startup.js [--exe build/RAYCASTR.EXE] [--data build/data] [--cycles 3000]
 "use strict";
 const path = require("path");
-const { parseArgs } = require("util");
 const harness = require("../lib");
+const cli = require("../lib/cli");
 
 const ROOT = path.resolve(__dirname, "../../..");
-const { values: o } = parseArgs({ options: {
+const USAGE = `usage: node tools/harness/bin/startup.js [--exe build/RAYCASTR.EXE] [--data build/data] [--cycles 3000]
+The report's Start-up line of /FRAMES:0 and FIG1.SCN /FRAMES:0 in DOSBox-X and
+DOSBox 0.74 at fixed cycles.`;
+const { values: o } = cli.parse(USAGE, { options: {
   exe: { type: "string", default: path.join(ROOT, "build/RAYCASTR.EXE") },
   data: { type: "string", default: path.join(ROOT, "build/data") },
   cycles: { type: "string", default: "3000" } } });

@@ -11,6 +11,7 @@ const { spawn } = require("child_process");
 const { makeBatch, parseConsole, MARK_RUN } = require("./batch");
 const { driveFor } = require("./files");
 const { startXvfb, playX } = require("./xwindow");
+const { onInterrupt } = require("./cli");
 
 const LOG = "RUNLOG.TXT";
 
@@ -57,6 +58,8 @@ function spawnDosbox(conf, timeoutMs, seenSoFar, display) {
   let child;
   const done = new Promise((resolve, reject) => {
     child = spawn("dosbox", ["-conf", conf, "-exit"], { env, stdio: ["ignore", "pipe", "pipe"] });
+    const forget = onInterrupt(() => child.kill("SIGKILL"));  // DOSBox ends with this process
+    child.on("exit", forget);
     let log = "";
     child.stdout.on("data", (d) => (log += d));
     child.stderr.on("data", (d) => (log += d));

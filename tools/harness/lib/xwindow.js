@@ -4,6 +4,7 @@
 // user's.  Key steps use the names of keys.js.
 "use strict";
 const { spawn, spawnSync, execFileSync } = require("child_process");
+const { onInterrupt } = require("./cli");
 
 const KEYSYMS = {
   ESC: "Escape", ENTER: "Return", RIGHT: "Right", LEFT: "Left", DOWN: "Down", UP: "Up",
@@ -37,9 +38,10 @@ function startXvfb() {
     x.stderr.on("data", (d) => (err += d));
     x.stdio[3].on("data", (d) => {
       out += d;
-      if (out.includes("\n")) resolve({ display: `:${out.trim()}`, stop: () => x.kill("SIGTERM") });
+      if (out.includes("\n")) resolve({ display: `:${out.trim()}`, stop: () => { forget(); x.kill("SIGTERM"); } });
     });
-    x.on("exit", (code) => reject(new Error(`Xvfb exited (${code}): ${err}`)));
+    const forget = onInterrupt(() => x.kill("SIGTERM"));     // the display ends with this process
+    x.on("exit", (code) => { forget(); reject(new Error(`Xvfb exited (${code}): ${err}`)); });
   });
 }
 
