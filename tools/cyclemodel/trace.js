@@ -21,6 +21,7 @@ const { execFile, execFileSync, spawnSync } = require("child_process");
 const { driveFiles } = require("../harness/lib/files");
 const { Aggregator, parseLine } = require("./aggregate");
 const { onInterrupt } = require("../harness/lib/cli");
+const { dosboxConf } = require("../harness/lib/dosboxconf");
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const LIVE = new Map();   // tmux socket -> { fifo, pid } of each trace still running, for killAll
@@ -52,9 +53,8 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, timeout
       fs.writeFileSync(path.join(dir, f.path), f.contents);
     }
     const program = path.basename(exe).toUpperCase();
-    fs.writeFileSync(path.join(dir, "dbg.conf"),
-      "[cpu]\ncore=normal\ncputype=386\ncycles=fixed 3000\n[mixer]\nnosound=true\n[speaker]\npcspeaker=false\n" +
-      `[autoexec]\nmount c "${dir}"\nc:\ndebug ${program} ${args}\n`);
+    fs.writeFileSync(path.join(dir, "dbg.conf"), dosboxConf({ cputype: "386", cycles: "fixed 3000", quiet: true,
+      autoexec: [`mount c "${dir}"`, "c:", `debug ${program} ${args}`] }));
     execFileSync("mkfifo", [fifo]);
     await tmux("new-session", "-d", "-x", "200", "-y", "50", "-s", "t",
       `cd '${dir}' && SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy exec dosbox-debug -conf dbg.conf`);

@@ -12,15 +12,10 @@ const { makeBatch, parseConsole, MARK_RUN } = require("./batch");
 const { driveFor } = require("./files");
 const { startXvfb, playX } = require("./xwindow");
 const { onInterrupt } = require("./cli");
+const { dosboxConf } = require("./dosboxconf");
 
 const LOG = "RUNLOG.TXT";
 
-function dosboxConf(dir, { cputype, cycles }) {
-  // usescancodes=false: SDL's key symbols, not the X server's keycode table.
-  return "[sdl]\nusescancodes=false\n" + `[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
-    "[mixer]\nnosound=true\n[speaker]\npcspeaker=false\n" +
-    `[autoexec]\nmount c "${dir}"\nc:\ncall RUN.BAT\nexit\n`;
-}
 
 async function runDosbox074(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000",
@@ -35,7 +30,9 @@ async function runDosbox074(opts) {
     }
     const program = path.basename(exe).toUpperCase();
     fs.writeFileSync(path.join(dir, "RUN.BAT"), makeBatch({ program, args, logFile: LOG }));
-    fs.writeFileSync(path.join(dir, "dosbox.conf"), dosboxConf(dir, { cputype, cycles }));
+    // usescancodes=false: SDL's key symbols, not the X server's keycode table.
+    fs.writeFileSync(path.join(dir, "dosbox.conf"), dosboxConf({ cputype, cycles, quiet: true, usescancodes: "false",
+      autoexec: [`mount c "${dir}"`, "c:", "call RUN.BAT", "exit"] }));
     const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, () => readLog(dir), x && x.display);
     const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN).catch((e) => { run.kill(); throw e; });
     const [log] = await Promise.all([run.done, played]);

@@ -5,6 +5,7 @@ const path = require("path");
 const { makeBatch, cleanText, parseConsole, MARK_RUN, MARK_END } = require("./batch");
 const { driveFor } = require("./files");
 const { keyCode, checkScript } = require("./keys");
+const { dosboxConf } = require("./dosboxconf");
 
 let emulators = null;
 function loadEmulators() {
@@ -20,11 +21,6 @@ function loadEmulators() {
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-function dosboxConf({ cputype, cycles, machine, fpu }) {
-  return `[dosbox]\nmachine=${machine}\n[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
-    (fpu === undefined ? "" : `fpu=${fpu}\n`) +
-    "[autoexec]\nmount c .\nc:\nRUN.BAT\n";
-}
 
 // DOSBox-X (wasm) now and then aborts by itself with a WebAssembly
 // "unreachable" (seen in about one emu_hostile run of four, around a
@@ -73,7 +69,7 @@ async function runOnce(opts, live) {
   files.push({ path: "RUN.BAT", contents: Buffer.from(makeBatch({ program, args, then, before })) });
   const ci = await loadEmulators().dosboxXNode([
     ...files.map((f) => ({ path: f.path, contents: new Uint8Array(f.contents) })),
-    { dosboxConf: dosboxConf({ cputype, cycles, machine, fpu }), jsdosConf: { version: "8.4.2" } },
+    { dosboxConf: dosboxConf({ cputype, cycles, machine, fpu, autoexec: ["mount c .", "c:", "RUN.BAT"] }), jsdosConf: { version: "8.4.2" } },
   ]);
   live.ci = ci;
   const run = new Session(ci, opts.onOutput);
