@@ -104,29 +104,49 @@ find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE)
   set(EMU_EXE ${CMAKE_BINARY_DIR}/RAYCASTR.EXE)
   set(EMU_DATA ${CMAKE_BINARY_DIR}/data)
-  foreach(t boot:60 cpu286:45 badswitch:45 dosbox074:45 walk:180 ctrlbreak:90 soak:400 f12:60 vectors:120 viewsizes:60 lit320:300 selftest:90 badinput:150 badpcx:150 badargs:120 novga:60 firstrun:240 tearing:300 readme:150 pausekey:60 hostile:300 critical:120)
-    string(REPLACE ":" ";" t ${t})
-    list(GET t 0 name)
-    list(GET t 1 timeout)
-    add_test(NAME emu_${name} COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/${name}.js ${EMU_EXE} ${EMU_DATA})
+  # Every tests/emu/*.js on node:test is a test, emu_NAME; its own line
+  #   // ctest: timeout SECONDS [args NAME...] [skip77]
+  # gives its timeout, its arguments (default EXE DATA, names below) and
+  # whether exit 77 means skipped (a tool missing).  Those built by a
+  # fixture are registered by hand further down.
+  set(EMU_BY_HAND dist web)
+  set(EMU_ARG_EXE ${EMU_EXE})
+  set(EMU_ARG_DATA ${EMU_DATA})
+  set(EMU_ARG_HOST $<TARGET_FILE:raycastr-host>)
+  set(EMU_ARG_ACCURACY $<TARGET_FILE:accuracy>)
+  set(EMU_ARG_MAP ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
+  set(EMU_ARG_RC320160 ${CMAKE_BINARY_DIR}/RC320160.EXE)
+  set(EMU_ARG_SCREEN_DIFF ${CMAKE_BINARY_DIR}/screen-diff)
+  file(GLOB emu_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/emu/*.js)
+  foreach(file IN LISTS emu_tests)
+    get_filename_component(name ${file} NAME_WE)
+    file(READ ${file} body)
+    if(NOT body MATCHES "require\\(\"node:test\"\\)" OR name IN_LIST EMU_BY_HAND)
+      continue()                        # a helper (common.js ...) or a fixture's test
+    endif()
+    if(NOT body MATCHES "\n// ctest: timeout ([0-9]+)( args [A-Z0-9_ ]+)?( skip77)?\n")
+      message(FATAL_ERROR "tests/emu/${name}.js: no `// ctest: timeout SECONDS [args ...] [skip77]` line")
+    endif()
+    set(timeout ${CMAKE_MATCH_1})
+    set(skip "${CMAKE_MATCH_3}")
+    set(names EXE DATA)
+    if(CMAKE_MATCH_2)
+      string(REPLACE " args " "" names "${CMAKE_MATCH_2}")
+      separate_arguments(names UNIX_COMMAND "${names}")
+    endif()
+    set(args)
+    foreach(a IN LISTS names)
+      if(NOT DEFINED EMU_ARG_${a})
+        message(FATAL_ERROR "tests/emu/${name}.js: no test argument ${a}")
+      endif()
+      list(APPEND args ${EMU_ARG_${a}})
+    endforeach()
+    add_test(NAME emu_${name} COMMAND ${NODE_EXECUTABLE} ${file} ${args})
     set_tests_properties(emu_${name} PROPERTIES TIMEOUT ${timeout} LABELS emu)
+    if(skip)
+      set_tests_properties(emu_${name} PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
   endforeach()
-  # A sample of the hard-case suite (docs/accuracy.md; `accuracy --list`):
-  # RAYCASTR.EXE /VIEW, asm and /C, = raycastr-host's.
-  add_test(NAME emu_hardcases COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/hardcases.js
-      ${EMU_EXE} ${EMU_DATA} $<TARGET_FILE:raycastr-host> $<TARGET_FILE:accuracy>)
-  set_tests_properties(emu_hardcases PROPERTIES TIMEOUT 120 LABELS emu)
-  # /RESERVE swept over the memory edges of RAYCASTR.EXE and RC320160.EXE.
-  add_test(NAME emu_reserve COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/reserve.js
-      ${EMU_EXE} ${CMAKE_BINARY_DIR}/RC320160.EXE ${EMU_DATA})
-  set_tests_properties(emu_reserve PROPERTIES TIMEOUT 400 LABELS emu)
-  # A divide error and an invalid opcode planted in copies of RAYCASTR.EXE.
-  add_test(NAME emu_fault COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/fault.js
-      ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
-  set_tests_properties(emu_fault PROPERTIES TIMEOUT 120 LABELS emu)
-  add_test(NAME emu_mzheader COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/mzheader.js
-      ${EMU_EXE} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
-  set_tests_properties(emu_mzheader PROPERTIES TIMEOUT 10 LABELS emu)
   # The real-hardware cycle model (tools/cyclemodel): its cost table and trace
   # parser on hand-written lines and a committed fixture (no emulator), and its
   # dosbox-debug tracer on one real frame (exit 77 = dosbox-debug or tmux missing).
@@ -137,13 +157,6 @@ if(NODE_EXECUTABLE)
   add_test(NAME emu_cyclemodel_trace COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cyclemodel/tracer.js
       ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/dos/RAYCASTR.EXE.map)
   set_tests_properties(emu_cyclemodel_trace PROPERTIES TIMEOUT 180 LABELS emu SKIP_RETURN_CODE 77)
-  # Real X key events into DOSBox 0.74 on Xvfb; exit 77 = Xvfb or xdotool missing.
-  add_test(NAME emu_realkeys COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/realkeys.js ${EMU_EXE} ${EMU_DATA})
-  set_tests_properties(emu_realkeys PROPERTIES TIMEOUT 120 LABELS emu SKIP_RETURN_CODE 77)
-  # DOSBox-X's RGB screen against the host render of the start view.
-  add_test(NAME emu_screenshot COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/emu/screenshot.js
-      ${EMU_EXE} ${EMU_DATA} ${CMAKE_BINARY_DIR}/screen-diff)
-  set_tests_properties(emu_screenshot PROPERTIES TIMEOUT 60 LABELS emu)
   # Every tool under tools/ answers --help, -h and an unknown option
   # (tests/tools/help.js finds them); the long ones end their emulators and
   # tmux servers on SIGINT/SIGTERM (exit 77 = dosbox-debug, tmux or dosbox missing).

@@ -2,6 +2,7 @@
 // message naming the file (and line) and what is wrong, a non-zero
 // errorlevel, text mode kept and the shell going on.  A map that is not
 // enclosed is not an error: its /SHOT renders.
+// ctest: timeout 150
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

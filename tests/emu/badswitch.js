@@ -1,4 +1,5 @@
 // badswitch.js -- an unknown switch is refused with errorlevel 1.
+// ctest: timeout 45
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

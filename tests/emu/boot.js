@@ -2,6 +2,7 @@
 // int 9 handler, then prints the report, exits 0 and the shell carries on in
 // text mode.  Cycles stay at 3000 because the report's f/s is checked.  ESC
 // waits for mode 13h: the handler is installed only after start-up work.
+// ctest: timeout 60
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

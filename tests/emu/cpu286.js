@@ -3,6 +3,7 @@
 // and the shell's banner (blue, top row) is still there afterwards, which a
 // mode set would have cleared.  (The first frame size is the emulator's
 // own start-up screen; only mode 13h's 640x400 would betray the program.)
+// ctest: timeout 45
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -8,6 +8,7 @@
 // handler must answer Fail (03) once, and the message must name the reason
 // it was given; the old A:\EXIST.PCX stays as it was, the machine state as
 // found (probe.js).
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -1,5 +1,6 @@
 // dosbox074.js -- the second emulator: Debian's DOSBox 0.74, headless.
 // /FRAMES:20 ends the run without keys; the report and errorlevel 0 follow.
+// ctest: timeout 45
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -2,6 +2,7 @@
 // RAYSHnnn.PCX, as DOS games did: twice, so RAYSH000 and RAYSH001; both equal
 // raycastr-host's /SHOT of the position the report gives (the face box aside:
 // it follows the timer, /SHOT draws its first frame).
+// ctest: timeout 60
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -8,6 +8,7 @@
 // key typed at the next program reaching it.  Without the handler the
 // usual int 0 / int 6 handler returns to the instruction and the run hangs.
 // node fault.js RAYCASTR.EXE DATA_DIR RAYCASTR.EXE.map
+// ctest: timeout 120 args EXE DATA MAP
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

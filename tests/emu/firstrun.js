@@ -2,6 +2,7 @@
 // before the load, /? in DOS paths within 79 columns, /P:float refused
 // without a coprocessor, waitVideo ending when the program exits in text
 // mode, the harness's key names, and the vertical-retrace line of the report.
+// ctest: timeout 240
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

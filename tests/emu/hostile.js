@@ -5,6 +5,7 @@
 // loading and a Shift held at the start.  Every run must leave the vectors,
 // the BIOS keyboard flags and buffer, the video mode and free memory as found
 // (probe.js), and end in text mode with the shell going on.
+// ctest: timeout 300
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -2,6 +2,7 @@
 // segment has no room for the colormap, keeps it in DGROUP (docs/effects.md):
 // a lit scene loads and its asm frame equals the C++ one (/C) byte for byte,
 // and /SELFTEST (every lit drawer, asm against C++) finds no mismatch.
+// ctest: timeout 300
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -2,6 +2,7 @@
 // a VGA, exits non-zero and leaves the text screen as it was: the screen
 // never changes size and the emulator's banner at the top is still there,
 // which any mode set would have cleared.
+// ctest: timeout 60
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -3,6 +3,7 @@
 // after them: a RIGHT arrow held right after Pause still turns the view.
 // Before the fix the second E1 restarted the skip count, so the arrow's
 // make code was swallowed and the view never turned.
+// ctest: timeout 60
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

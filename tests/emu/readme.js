@@ -2,6 +2,7 @@
 // top of the tree, build/ as tools/dev.sh makes it): it must wait for the
 // program, shoot the game's screen (not the DOSBox banner or black) and end
 // with the report and errorlevel 0.
+// ctest: timeout 150
 "use strict";
 const fs = require("fs");
 const path = require("path");

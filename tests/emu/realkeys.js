@@ -3,6 +3,7 @@
 // from the demo maze's start (224,288 facing 0.00); ESC ends the run and the
 // report's last line gives the position.  Without Xvfb or xdotool the test
 // is skipped (exit 77, CTest's SKIP_RETURN_CODE), never passed.
+// ctest: timeout 120 skip77
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -11,6 +11,7 @@
 // errorlevel 0 with the report or 8 with the memory message, text mode
 // back and the machine state as found (probe.js); the sweep must see both.
 // node reserve.js RAYCASTR.EXE RC320160.EXE DATA_DIR
+// ctest: timeout 400 args EXE RC320160 DATA
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -6,6 +6,7 @@
 // timer (a new frame every 9 ticks) while /SHOT always draws the first.
 // A mismatch writes expected/actual/diff PNGs and a page under OUT_DIR.
 //   node screenshot.js RAYCASTR.EXE DATA_DIR OUT_DIR
+// ctest: timeout 60 args EXE DATA SCREEN_DIFF
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -2,6 +2,7 @@
 // routines against the C++ ones over the demo scene and finds no mismatch
 // (errorlevel 0).  That the comparison catches wrong routines is shown on
 // the host (tests/unit/test_selftest.cpp).
+// ctest: timeout 90
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -5,6 +5,7 @@
 // keys it does not.  Neither hangs or crashes; the /LOG of every frame never
 // has the POV inside a wall or off the map; the reports are complete and
 // the free memory at the end equals that at the start.
+// ctest: timeout 400
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -3,6 +3,7 @@
 // assembled here with nasm) prints the four vectors before and after a run
 // that ends with ESC, one stopped by Ctrl-Break, one refused after mode 13h
 // and the handlers were set up (a missing recording) and one out of memory.
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

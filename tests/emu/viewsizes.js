@@ -2,6 +2,7 @@
 // RC320160.EXE (320x160) next to RAYCASTR.EXE: each renders a frame with its
 // assembly routines equal, byte for byte, to the same frame through the C++
 // ones (/C), so docs/performance.md's view-size rows compare like with like.
+// ctest: timeout 60
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -11,6 +11,7 @@
 // the reported POV pixel for pixel, the face box aside (it animates), and ESC
 // leaves text mode and errorlevel 0.  Movement is per timer tick, so the
 // cycles setting changes only how fast the scene loads.
+// ctest: timeout 180
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
