@@ -46,10 +46,12 @@ function(dos_executable)
   set_target_properties(${layout_gen} PROPERTIES OUTPUT_NAME layout RUNTIME_OUTPUT_DIRECTORY ${objdir})
   # layout_check.h: the same numbers as static_asserts, which the DOS
   # compile of src/dos/routines.cpp checks against clang -m16's layout.
+  # layout.json: the screen geometry for the Node tests and tools
+  # (tools/harness/lib/layout.js).
   set(layout ${objdir}/layout.inc)
   set(layout_check ${objdir}/layout_check.h)
-  add_custom_command(OUTPUT ${layout} ${layout_check}
-    COMMAND ${layout_gen} ${layout} ${layout_check}
+  add_custom_command(OUTPUT ${layout} ${layout_check} ${objdir}/layout.json
+    COMMAND ${layout_gen} ${layout} ${layout_check} ${objdir}/layout.json
     DEPENDS ${layout_gen}
     COMMENT "tools/layout -> ${D_NAME}.obj/layout.inc" VERBATIM)
   set(objs)

@@ -10,6 +10,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
+const { geometry } = require("../../tools/harness/lib/layout");
 const { harness, paths } = require("./common");
 const { inBox } = require("../../tools/harness/lib/screen");
 
@@ -28,7 +29,7 @@ test("f12", async (t) => {
   execFileSync(path.join(path.dirname(path.resolve(paths().exe)), "raycastr-host"),
     ["data/DEMO.SCN", `/POV:${m[1]},${m[2]},${m[3]}`, `/SHOT:${path.join(dir, "H.PCX")}`], { cwd: ROOT });
   const want = harness.decodePcx(fs.readFileSync(path.join(dir, "H.PCX")));
-  const face = inBox(320, 1, { x: 266, y: 133, w: 50, h: 45 });
+  const { screen, face: box } = geometry(paths().exe), face = inBox(screen.w, 1, box);
   for (const name of ["RAYSH000.PCX", "RAYSH001.PCX"])
     await t.test(name, () => {
       const buf = r.files[name];

@@ -15,16 +15,11 @@ const path = require("path");
 const { harness, paths } = require("./common");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { writeDiffPage, diffImage } = require("../../tools/harness/lib/diffpage");
+const { geometry } = require("../../tools/harness/lib/layout");
 
 const ROOT = path.join(__dirname, "../..");
 const GOLDEN = path.join(ROOT, "tests/golden/demo_start.pcx");
 
-// FACE_X, FACE_Y, FACE_W, FACE_H from the program's own src/base/config.h.
-function faceBox() {
-  const src = fs.readFileSync(path.join(ROOT, "src/base/config.h"), "utf8");
-  const get = (n) => Number(new RegExp(`\\b${n} = (\\d+)`).exec(src)[1]);
-  return { x: get("FACE_X"), y: get("FACE_Y"), w: get("FACE_W"), h: get("FACE_H") };
-}
 
 test("screenshot", async () => {
   const out = process.argv[4] ?? path.join(ROOT, "build/screen-diff");
@@ -35,7 +30,7 @@ test("screenshot", async () => {
   const want = screenOf(harness.decodePcx(fs.readFileSync(GOLDEN)));
   const got = r.shots[0];
   assert.ok(got.width === want.width && got.height === want.height, `screen ${got.width}x${got.height} = ${want.width}x${want.height}`);
-  const ignored = inBox(want.width, 2, faceBox());
+  const ignored = inBox(want.width, 2, geometry(paths().exe).face);
   const { pixels } = diffImage(want, got, undefined, ignored);
   const where = pixels ? `; see ${writeDiffPage(out, "demo_start", want, got, { ignored }).page}` : "";
   assert.equal(pixels, 0, `screen equals demo_start.pcx doubled, face box aside: ${pixels} pixels differ${where}`);

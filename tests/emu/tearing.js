@@ -14,8 +14,9 @@ const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const { harness, paths } = require("./common");
 const { screenOf } = require("../../tools/harness/lib/screen");
+const { geometry } = require("../../tools/harness/lib/layout");
 
-const VIEW = { x: 20, y: 40, w: 240, h: 120 };   // src/base/config.h, the 240x120 game view
+const VIEW = geometry(paths().exe).view;          // the game view's place on the screen
 const SHOTS = 40;
 
 // The view rectangle of an RGBA screen at 640x400, as one string.

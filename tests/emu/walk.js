@@ -23,8 +23,9 @@ const { harness, paths, checkReport } = require("./common");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { diffImage } = require("../../tools/harness/lib/diffpage");
 
+const { geometry } = require("../../tools/harness/lib/layout");
+
 const ROOT = path.join(__dirname, "../..");
-const FACE = { x: 266, y: 133, w: 50, h: 45 };
 
 function hostScreen(exe, pos) {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "walk-")), "W.PCX");
@@ -45,7 +46,7 @@ async function phase(name, pov, keys) {
     `${name}: errorlevel ${r.errorlevel}, the shell went on, text mode`);
   const pos = { x: +m[1], y: +m[2], deg: +m[3] };
   const want = hostScreen(paths().exe, pos), got = r.shots[0];
-  const { pixels } = diffImage(want, got, undefined, inBox(want.width, 2, FACE));
+  const { pixels } = diffImage(want, got, undefined, inBox(want.width, 2, geometry(paths().exe).face));
   assert.equal(pixels, 0, `${name}: the screen equals the host render of ${m.slice(1).join(" ")} (${pixels} pixels differ)`);
   return pos;
 }

@@ -68,7 +68,8 @@ async function model(v, sw) {
 }
 
 // ---- 3. crops ---------------------------------------------------------------
-const VIEW_X = 20, VIEW_Y = 40, VIEW_W = 240, VIEW_H = 120, SCALE = 2;
+const { x: VIEW_X, y: VIEW_Y, w: VIEW_W, h: VIEW_H } = require(path.join(root, "tools/harness/lib/layout"))
+  .geometry(path.join(build, "RAYCASTR.EXE")).view, SCALE = 2;
 function crop(v, marks) {
   const pcx = path.join(build, `accuracy_${v}.pcx`);
   execFileSync(path.join(build, "raycastr-host"), ["data/DEMO.SCN", `/POV:${fx},${fy},${fdeg}`, `/P:${v}`, `/SHOT:${pcx}`], { cwd: root });

@@ -18,11 +18,11 @@ const harness = require("../lib");
 const { goldenArgs, OPTIONS } = require("../lib/goldenargs");
 const { writeDiffPage } = require("../lib/diffpage");
 const { inBox } = require("../lib/screen");
+const { geometry } = require("../lib/layout");
 
 const ROOT = path.resolve(__dirname, "../../..");
 const PLAY = path.join(ROOT, "tests/golden/play");
 const EVERY = 50;
-const FACE = { x: 266, y: 133, w: 50, h: 45 };
 const USAGE = `usage: node tools/harness/bin/playback.js host|dos|update [options]
   host    raycastr-host's playback of tests/golden/play/DEMO.RCR against its dumps
   dos     the same in an emulator, and each dump against the host's /SHOT
@@ -102,7 +102,7 @@ async function main() {
   if (mode === "dos") {
     const ref = playHost(o);
     check(ref.log.equals(got.log), "the POV log equals raycastr-host's playback of the same recording");
-    const face = inBox(320, 1, FACE);
+    const { screen, face: box } = geometry(o.exe), face = inBox(screen.w, 1, box);
     shotsOfLog(o, got.log, names).forEach((shot, i) => same(o, check, `${names[i]} = host /SHOT of its logged POV`, shot, want[names[i]], face));
   }
   console.log(`playback ${mode} ${o.extra}: ${failures.length ? "FAILED" : "passed"} in ${((Date.now() - t0) / 1000).toFixed(1)} s wall`);
