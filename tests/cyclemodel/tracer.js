@@ -1,13 +1,18 @@
 // tracer.js -- the dosbox-debug tracer end to end (label emu): one /BENCH
 // frame traced through the named pipe must be a whole frame with every stage
 // in it -- the compiled scalers in walls, the blit's rep movsd into A000h in
-// present.  Counts, not times.  Exit 77 (skipped) without dosbox-debug/tmux.
+// present.  Counts, not times, and exact where the frame fixes them: the
+// demo maze is closed, so each of the view's VIEW_W columns (layout.json)
+// draws its slice with one far call into a compiled scaler
+// (asm/draw.asm: call far [ss:...]) and the scaler's one RETF; exactly one
+// frame mark.  Exit 77 (skipped) without dosbox-debug/tmux.
 //   node tracer.js RAYCASTR.EXE DATA_DIR RAYCASTR.EXE.map
 "use strict";
 const assert = require("node:assert/strict");
 const path = require("path");
 const { trace, haveDosboxDebug } = require(path.join(__dirname, "../../tools/cyclemodel/trace"));
 const { readMapFile } = require(path.join(__dirname, "../../tools/cyclemodel/aggregate"));
+const { geometry } = require(path.join(__dirname, "../../tools/harness/lib/layout"));
 
 const [exe, data, mapFile] = process.argv.slice(2);
 if (!haveDosboxDebug()) { console.log("dosbox-debug or tmux missing: skipped"); process.exit(77); }
@@ -21,6 +26,9 @@ if (!haveDosboxDebug()) { console.log("dosbox-debug or tmux missing: skipped"); 
   assert.ok(s.routines.some((r) => r.name.startsWith("compiled scalers") && r.stage === "walls"), "scalers counted in walls");
   const blit = s.forms.find((f) => /^movsd .*rep/.test(f.form));
   assert.ok(blit && blit.count >= 1, "the blit's rep movsd was traced");
+  const columns = geometry(exe).view.w, count = (form) => s.forms.find((f) => f.form === form)?.count ?? 0;
+  assert.equal(count("call m 16 ss:"), columns, `one far call into a compiled scaler per column (${columns})`);
+  assert.equal(count("retf 16"), columns, `one scaler RETF per column (${columns})`);
   assert.deepEqual(s.unknown, {}, "every form priced");
   console.log("tracer: passed");
 })().catch((e) => { console.error(e.stack || e.message); process.exit(1); });

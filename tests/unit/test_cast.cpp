@@ -110,12 +110,17 @@ TEST(Cast, PerpendicularDistanceHasNoFishEye)
     View v;
     gen_view(w.walls.get(), w.trig.get(), 96, 96, 0, &v);
     ExactHit centre = exact_cast(w.scene->cells, 96, 96, 0);
+    int compared = 0;
     for (int i = 0; i < VIEW_W; ++i) {
         const Slice &c = v.slice[i];
         ExactHit e = exact_cast(w.scene->cells, 96, 96, c.angle);
         if (!e.x_wall || e.style != centre.style) continue;
+        ++compared;
         EXPECT_NEAR(c.distance, centre.length, 0.6) << i;
     }
+    // 99 of the 240 columns see the faced wall's style; a filter that let
+    // none through would pass the loop above.
+    EXPECT_GE(compared, VIEW_W / 3) << "columns compared: those whose exact ray hits the faced wall";
 }
 
 TEST(Cast, RaysLeavingAnOpenMapEdgeHitNothing)
