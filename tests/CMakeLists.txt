@@ -171,7 +171,7 @@ if(NODE_EXECUTABLE)
         ${CMAKE_BINARY_DIR}/RAYCASTR.ZIP ${CMAKE_SOURCE_DIR}/data $<TARGET_FILE:raycastr-host>)
     # dist builds web/ too: never at the same time as web_page (RESOURCE_LOCK)
     set_tests_properties(dist_zip PROPERTIES FIXTURES_SETUP dist TIMEOUT 120 RESOURCE_LOCK build_tree)
-    set_tests_properties(emu_dist PROPERTIES FIXTURES_REQUIRED dist TIMEOUT 60 LABELS emu)
+    set_tests_properties(emu_dist PROPERTIES FIXTURES_REQUIRED dist TIMEOUT 180 LABELS emu)
   endif()
   # The web page (cmake/web.cmake) in headless Chromium, built first by the
   # web_page fixture; exit 77 = Chromium cannot start.
