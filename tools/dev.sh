@@ -36,15 +36,14 @@ build() {
 }
 
 # Only what running needs: RAYCASTR.EXE and data/, quietly, in one line
-# (about 40 s on a fresh clone with 2 cores; the tests' targets are left
-# for `test`).
+# (the tests' targets are left for `test`; README.md gives measured times).
 build_run() {
   local LOG=$BUILD/dev-run.log
   mkdir -p "$BUILD"
-  echo "dev.sh: building RAYCASTR.EXE and data/ into build/ (about 15 s the first time; log: build/dev-run.log)"
+  echo "dev.sh: building RAYCASTR.EXE and data/ into build/ (log: build/dev-run.log)"
   cmake -S "$ROOT" -B "$BUILD" >"$LOG" 2>&1 || { cat "$LOG"; exit 1; }
   cmake --build "$BUILD" -j2 --target RAYCASTR.EXE_exe stage_data >>"$LOG" 2>&1 || { cat "$LOG"; exit 1; }
-  echo "dev.sh: starting RAYCASTR.EXE (about 1 s to the first frame at 3000 cycles)"
+  echo "dev.sh: starting RAYCASTR.EXE (its report's Start-up line: the time to its first frame)"
 }
 
 # A window when there is a display; otherwise a headless DOSBox-X run that

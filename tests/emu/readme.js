@@ -1,8 +1,11 @@
 // readme.js -- the README's raycastr-run example, run as printed (from the
 // top of the tree, build/ as tools/dev.sh makes it): it must wait for the
 // program, shoot the game's screen (not the DOSBox banner or black) and end
-// with the report and errorlevel 0.
-// ctest: timeout 150
+// with the report and errorlevel 0.  And the sample report README.md and
+// dist/README.TXT print: RAYCASTR /BENCH in DOSBox-X at fixed 3000 cycles
+// must print exactly those lines, and README.md's /VSYNC figure must be
+// /BENCH /VSYNC's.
+// ctest: timeout 400
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -12,6 +15,46 @@ const assert = require("node:assert/strict");
 const { harness, paths } = require("./common");
 
 const ROOT = path.resolve(__dirname, "../..");
+
+// The lines of the first fenced block after `intro` (README.md), or of the
+// two-space indented block after it (README.TXT, CR LF).
+function sample(file, intro, indented) {
+  const text = fs.readFileSync(path.join(ROOT, file), "latin1").replace(/\r\n/g, "\n");
+  const at = text.indexOf(intro);
+  assert.ok(at >= 0, `${file} has the sample report after "${intro}"`);
+  const rest = text.slice(at).split("\n");
+  if (!indented) {
+    const start = rest.findIndex((l) => l === "```"), end = rest.findIndex((l, i) => i > start && l === "```");
+    return rest.slice(start + 1, end);
+  }
+  const start = rest.findIndex((l) => l.startsWith("  "));
+  const end = rest.findIndex((l, i) => i > start && !l.startsWith("  "));
+  return rest.slice(start, end).map((l) => l.slice(2));
+}
+
+// A /BENCH stage line: its PIT-measured time moves by 0.01 ms between runs,
+// so the test compares it within 0.05 ms (and 1 % of the share).
+const STAGE = /^( *\w+): +(\d+\.\d\d) ms\/frame +(\d+)%$/;
+const stageless = (l) => (STAGE.test(l) ? STAGE.exec(l)[1] : l);
+
+test("sample report", async () => {
+  const bench = (args) => harness.run({ ...paths(), args, cycles: "fixed 3000", timeoutMs: 300000 });
+  const plain = await bench("/BENCH"), vsync = await bench("/BENCH /VSYNC");
+  const printed = [plain.title, ...plain.lines];
+  for (const [file, intro, indented] of [["README.md", "The report (here of `RAYCASTR /BENCH`", false],
+    ["dist/README.TXT", "After ESC (or /FRAMES:n) RAYCASTR returns", true]]) {
+    const shown = sample(file, intro, indented);
+    assert.deepEqual(shown.map(stageless), printed.map(stageless), `${file}'s sample report is what RAYCASTR /BENCH prints (DOSBox-X, fixed 3000)`);
+    shown.forEach((l, i) => {
+      const [a, b] = [STAGE.exec(l), STAGE.exec(printed[i])];
+      if (a) assert.ok(Math.abs(a[2] - b[2]) <= 0.05 && Math.abs(a[3] - b[3]) <= 1, `${file}: "${l}" within 0.05 ms, 1 % of "${printed[i]}"`);
+    });
+  }
+  const fps = (r) => /^Frame rate: +(\d+\.\d\d) f\/s$/m.exec(r.lines.join("\n"))?.[1];
+  const m = /`\/VSYNC`: (\d+\.\d\d) f\/s instead of (\d+\.\d\d)\)/.exec(fs.readFileSync(path.join(ROOT, "README.md"), "utf8"));
+  assert.ok(m && m[1] === fps(vsync) && m[2] === fps(plain),
+    `README.md's "/VSYNC: ${m?.[1]} f/s instead of ${m?.[2]}" = /BENCH /VSYNC ${fps(vsync)}, /BENCH ${fps(plain)}`);
+});
 
 test("readme", async () => {
   const check = (ok, msg) => assert.ok(ok, msg);
