@@ -162,6 +162,9 @@ if(NODE_EXECUTABLE)
   # tmux servers on SIGINT/SIGTERM (exit 77 = dosbox-debug, tmux or dosbox missing).
   add_test(NAME tools_help COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/help.js)
   set_tests_properties(tools_help PROPERTIES TIMEOUT 600)
+  # The command blocks the docs mark <!-- runnable --> (tests/docs/runnable.js).
+  add_test(NAME docs_runnable COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/runnable.js ${CMAKE_BINARY_DIR})
+  set_tests_properties(docs_runnable PROPERTIES TIMEOUT 300)
   add_test(NAME emu_tools_interrupt COMMAND ${NODE_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/interrupt.js ${CMAKE_BINARY_DIR})
   set_tests_properties(emu_tools_interrupt PROPERTIES TIMEOUT 900 LABELS emu SKIP_RETURN_CODE 77)
   # The release archive (cmake/dist.cmake), built first by the dist_zip fixture.
