@@ -14,6 +14,7 @@ gtest_discover_tests(pcx_tests)
 # The engine core: tables, casts against an exact reference, drawing, movement.
 add_executable(engine_tests unit/test_tables.cpp unit/test_cast.cpp unit/test_move.cpp)
 target_link_libraries(engine_tests rc_core GTest::gtest_main)
+target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/accuracy)
 target_compile_definitions(engine_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(engine_tests)
 
@@ -150,7 +151,7 @@ if(NODE_EXECUTABLE)
   # The real-hardware cycle model (tools/cyclemodel): its cost table and trace
   # parser on hand-written lines and a committed fixture (no emulator), and its
   # dosbox-debug tracer on one real frame (exit 77 = dosbox-debug or tmux missing).
-  foreach(t costs parser)
+  foreach(t costs parser walk)
     add_test(NAME cyclemodel_${t} COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/cyclemodel/test_${t}.js)
     set_tests_properties(cyclemodel_${t} PROPERTIES TIMEOUT 30)
   endforeach()

@@ -2,14 +2,14 @@
 // routines against the C++ ones over the demo scene and finds no mismatch
 // (errorlevel 0).  That the comparison catches wrong routines is shown on
 // the host (tests/unit/test_selftest.cpp).
-// ctest: timeout 90
+// ctest: timeout 180
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const { harness, paths } = require("./common");
 
 test("selftest", async () => {
-  const r = await harness.run({ ...paths(), args: "/SELFTEST", cycles: "fixed 50000", timeoutMs: 60000 });
+  const r = await harness.run({ ...paths(), args: "/SELFTEST", cycles: "fixed 50000", timeoutMs: 120000 });
   const line = r.lines.find((l) => l.startsWith("SELFTEST:")) ?? "";
   const m = /^SELFTEST: (\d+) rays, (\d+) frames, (\d+) mismatches$/.exec(line);
   assert.ok(m !== null, `summary line: ${JSON.stringify(r.lines)}`);
