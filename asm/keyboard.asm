@@ -5,13 +5,15 @@
 ; i = scancode & 7Fh, or'ed with 80h when the code followed an E0 prefix
 ; (grey arrows, right Ctrl ...).  An E1 starts the Pause sequence (E1 1D 45
 ; E1 9D C5): its bytes are swallowed while they match it, and the first one
-; that does not (a buffer that dropped the rest) is a key like any other.  The
+; that does not (a buffer that dropped the rest) is a key like any other.
+; The E1 marks Pause pressed in kb_hit[KEY_PAUSE] (keys.h).  The
 ; BIOS handler is never chained, so its type-ahead buffer never fills and
 ; never beeps.  Ctrl+Break and Ctrl+C set kb_break; so do int 1Bh (BIOS)
 ; and int 23h (DOS), which simply return.
         INCLUDE "tasm.inc"
         IDEAL
         P386
+        INCLUDE "layout.inc"            ; KEY_PAUSE
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
         PUBLIC  kb_state, kb_hit, kb_break
@@ -57,6 +59,7 @@ PROC    kb_isr NEAR
 @@e0:   mov     [byte kb_prefix],80h    ; next code is an E0 key
         jmp     short @@eoi
 @@e1:   mov     [byte kb_skip],1        ; skip = 1: pause_seq[1] comes next
+        mov     [byte kb_hit+KEY_PAUSE],1 ; kb_hit[KEY_PAUSE] = 1 until read
         jmp     short @@eoi
 @@pause:
         mov     [byte kb_skip],0        ; skip = 0 unless al goes on with it
