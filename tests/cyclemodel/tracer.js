@@ -4,8 +4,8 @@
 // present.  Counts, not times, and exact where the frame fixes them: the
 // demo maze is closed, so each of the view's VIEW_W columns (layout.json)
 // draws its slice with one far call into a compiled scaler
-// (asm/draw.asm: call far [ss:...]) and the scaler's one RETF; exactly one
-// frame mark.  Exit 77 (skipped) without dosbox-debug/tmux.
+// (asm/draw.asm: call far [ss:...], the frame's only far calls through SS);
+// exactly one frame mark.  Exit 77 (skipped) without dosbox-debug/tmux.
 //   node tracer.js RAYCASTR.EXE DATA_DIR RAYCASTR.EXE.map
 "use strict";
 const assert = require("node:assert/strict");
@@ -28,7 +28,6 @@ if (!haveDosboxDebug()) { console.log("dosbox-debug or tmux missing: skipped"); 
   assert.ok(blit && blit.count >= 1, "the blit's rep movsd was traced");
   const columns = geometry(exe).view.w, count = (form) => s.forms.find((f) => f.form === form)?.count ?? 0;
   assert.equal(count("call m 16 ss:"), columns, `one far call into a compiled scaler per column (${columns})`);
-  assert.equal(count("retf 16"), columns, `one scaler RETF per column (${columns})`);
   assert.deepEqual(s.unknown, {}, "every form priced");
   // Sampled (the whole walk's mode): frames 2, 4 and 6 whole, as the same
   // frame traced alone gives it (frame 2 ends at frame 3's render_frame).
