@@ -4,7 +4,7 @@
 // with the report and errorlevel 0.  And the sample report README.md and
 // dist/README.TXT print: RAYCASTR /BENCH in DOSBox-X at fixed 3000 cycles
 // must print exactly those lines, and README.md's /VSYNC figure must be
-// /BENCH /VSYNC's.
+// /BENCH /VSYNC's (within 2 %: it moves between runs).
 // ctest: timeout 400
 "use strict";
 const fs = require("fs");
@@ -32,10 +32,13 @@ function sample(file, intro, indented) {
   return rest.slice(start, end).map((l) => l.slice(2));
 }
 
-// A /BENCH stage line: its PIT-measured time moves by 0.01 ms between runs,
-// so the test compares it within 0.05 ms (and 1 % of the share).
+// A /BENCH stage line and the Start-up line: PIT-measured, they move by
+// 0.01 between runs, so the test compares them within 0.05 (and 1 % of a
+// stage's share).
 const STAGE = /^( *\w+): +(\d+\.\d\d) ms\/frame +(\d+)%$/;
-const stageless = (l) => (STAGE.test(l) ? STAGE.exec(l)[1] : l);
+const STARTUP = /^(Start-up): (\d+\.\d\d) s$/;
+const timed = (l) => STAGE.exec(l) ?? STARTUP.exec(l);
+const stageless = (l) => timed(l)?.[1] ?? l;
 
 test("sample report", async () => {
   const bench = (args) => harness.run({ ...paths(), args, cycles: "fixed 3000", timeoutMs: 300000 });
@@ -46,14 +49,16 @@ test("sample report", async () => {
     const shown = sample(file, intro, indented);
     assert.deepEqual(shown.map(stageless), printed.map(stageless), `${file}'s sample report is what RAYCASTR /BENCH prints (DOSBox-X, fixed 3000)`);
     shown.forEach((l, i) => {
-      const [a, b] = [STAGE.exec(l), STAGE.exec(printed[i])];
-      if (a) assert.ok(Math.abs(a[2] - b[2]) <= 0.05 && Math.abs(a[3] - b[3]) <= 1, `${file}: "${l}" within 0.05 ms, 1 % of "${printed[i]}"`);
+      const [a, b] = [timed(l), timed(printed[i])];
+      if (a) assert.ok(Math.abs(a[2] - b[2]) <= 0.05 && Math.abs((a[3] ?? 0) - (b[3] ?? 0)) <= 1, `${file}: "${l}" within 0.05, 1 % of "${printed[i]}"`);
     });
   }
   const fps = (r) => /^Frame rate: +(\d+\.\d\d) f\/s$/m.exec(r.lines.join("\n"))?.[1];
-  const m = /`\/VSYNC`: (\d+\.\d\d) f\/s instead of (\d+\.\d\d)\)/.exec(fs.readFileSync(path.join(ROOT, "README.md"), "utf8"));
-  assert.ok(m && m[1] === fps(vsync) && m[2] === fps(plain),
-    `README.md's "/VSYNC: ${m?.[1]} f/s instead of ${m?.[2]}" = /BENCH /VSYNC ${fps(vsync)}, /BENCH ${fps(plain)}`);
+  const m = /`\/VSYNC`: (\d+\.\d\d) f\/s instead of (\d+\.\d\d)\b/.exec(fs.readFileSync(path.join(ROOT, "README.md"), "utf8"));
+  // The retrace waits follow the emulator's display timing, so /VSYNC's
+  // rate moves between runs (27.01 to 27.12 seen): within 2 %.
+  assert.ok(m && Math.abs(m[1] / fps(vsync) - 1) <= 0.02 && m[2] === fps(plain),
+    `README.md's "/VSYNC: ${m?.[1]} f/s instead of ${m?.[2]}" = /BENCH /VSYNC ${fps(vsync)} (within 2 %), /BENCH ${fps(plain)}`);
 });
 
 test("readme", async () => {
