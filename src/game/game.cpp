@@ -1,14 +1,14 @@
 // game.cpp -- RAYCASTR's program: options, loading, the batch switches, the
 // interactive frame loop (the seed's EventLoop).
 #include "game/game.h"
-#include "render/engine.h"
+#include "engine/engine.h"
 #include "base/exitcode.h"
 #include "game/keys.h"
 #include "game/options.h"
 #include "platform.h"
 #include "game/replay.h"
 #include "game/report.h"
-#include "render/selftest.h"
+#include "engine/selftest.h"
 #include "variants/variants.h"
 
 namespace {
@@ -91,16 +91,17 @@ int batch(Engine *e, const Options &o)
     return 0;
 }
 
-// /SELFTEST: the asm routines against the C++ ones in mode 13h, then the
-// summary (and the first mismatches) in text mode; errorlevel 1 on any.
-int selftest(Engine *e)
+// /SELFTEST: the entry's routines (the asm in DOS) against the C++ ones in
+// mode 13h, then the summary (and the first mismatches) in text mode;
+// errorlevel 1 on any.
+int selftest(Engine *e, const Routines &fast)
 {
     start_video();
     plat::input_open(); // Ctrl-Break and Ctrl-C stop it
     SelftestResult r;
     r.poll = poll_break;
-    selftest_rays(e, CPP_ROUTINES, FAST_ROUTINES, &r);
-    selftest_frames(e, CPP_ROUTINES, FAST_ROUTINES, SELFTEST_FRAMES, &r);
+    selftest_rays(e, CPP_ROUTINES, fast, &r);
+    selftest_frames(e, CPP_ROUTINES, fast, SELFTEST_FRAMES, &r);
     poll_break();
     plat::input_close();
     plat::video_close();
@@ -321,12 +322,12 @@ void reserve_memory(i32 kb)
 }
 } // namespace
 
-static int run(int argc, const char **argv)
+static int run(int argc, const char **argv, const Routines &fast)
 {
     Options o;
     Text err;
     if (!parse_options(argc, argv, &o, &err)) quit(err, EXIT_USAGE);
-    if (o.cpp) active_routines = &CPP_ROUTINES;
+    engine.routines = o.cpp ? &CPP_ROUTINES : &fast;
     if (o.precision == Precision::FLOAT && !plat::has_fpu())
         quit(err.str("RAYCASTR: /P:float needs a 387"), EXIT_USAGE);
     if (o.help) {
@@ -351,7 +352,7 @@ static int run(int argc, const char **argv)
         engine.pov = Pov{o.pov_x << 16, o.pov_y << 16, o.pov_angle};
     }
     poll_break(); // a Ctrl-C or Ctrl-Break while loading
-    if (o.selftest) return selftest(&engine);
+    if (o.selftest) return selftest(&engine, fast);
     if (batch_mode) return batch(&engine, o);
     say(", \""); // the title ends with the scene's name
     say(engine.scene.name);
@@ -372,10 +373,10 @@ static int run(int argc, const char **argv)
     return 0;
 }
 
-int game_main(int argc, const char **argv)
+int game_main(int argc, const char **argv, const Routines &fast)
 {
     plat::begin();
-    int code = run(argc, argv);
+    int code = run(argc, argv, fast);
     plat::end();
     return code;
 }
