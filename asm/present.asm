@@ -3,10 +3,15 @@
         INCLUDE "tasm.inc"
         IDEAL
         P386
-        INCLUDE "layout.inc"            ; SCREEN_W VIEW_W VIEW_H PRESENT_STRIP(S), Slice
+        INCLUDE "layout.inc"            ; SCREEN_W VIEW_W VIEW_H PRESENT_STRIP(S), Slice, PresentPlan
 
         PUBLIC  asm_blit
+        PUBLIC  asm_present_plan
         PUBLIC  asm_present_view
+
+; asm_present_view's locals, below bp: mtop, and the end of plan->h.
+MTOP        EQU 2                       ; [bp-MTOP] = mtop = (VIEW_H - m) >> 1
+STRIPS_END  EQU 4                       ; [bp-STRIPS_END] = &plan->h[PRESENT_STRIPS]
 
         CODESEG
 ; extern "C" void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst,
@@ -71,13 +76,14 @@ ENDP    asm_blit
 
 ; Every strip's rows above (%1 = 1) or below (%1 = 0) the band, a strip
 ; of PRESENT_STRIP columns at a time: rows [top, mtop) or [mtop + m, top +
-; h) of strip g, h = h[g] > m, top = (VIEW_H - h) >> 1.  dx = m; the
-; frame holds h[] at bp - PRESENT_STRIPS and mtop at bp - PRESENT_STRIPS - 2.
+; h) of strip g, h = plan->h[g] > m, top = (VIEW_H - h) >> 1.  dx = m; the
+; plan is in DGROUP (= SS), the frame holds mtop at bp - MTOP and
+; &plan->h[PRESENT_STRIPS] at bp - STRIPS_END.
 ; register map of the strips:
-;   ss:bx = &h[g]    dx = m    ax = h, then the strip's column    cx = top, then rows, then pairs
+;   ss:bx = &plan->h[g]    dx = m    ax = h, then the strip's column    cx = top, then rows, then pairs
 ;   ds:si = src row    es:di = dst row
 %macro STRIPS 1
-        lea     bx,[bp-PRESENT_STRIPS]  ; bx = &h[0] (g = 0)
+        mov     bx,[plan]               ; bx = &plan->h[0] (g = 0)
 %%next: mov     al,[ss:bx]              ; h <= m: nothing above or below
         cmp     al,dl
         jbe     short %%skip
@@ -89,10 +95,10 @@ IF %1
         imul    si,cx,VIEW_W            ; si, di: row top
         imul    di,cx,SCREEN_W
         neg     cx                      ; cx = above = mtop - top
-        add     cx,[bp-PRESENT_STRIPS-2]
+        add     cx,[bp-MTOP]
 ELSE
         add     cx,ax                   ; cx = below = top + h - (mtop + m)
-        mov     ax,[bp-PRESENT_STRIPS-2] ; ax = mtop + m: the first row below
+        mov     ax,[bp-MTOP]               ; ax = mtop + m: the first row below
         add     ax,dx
         sub     cx,ax
         imul    si,ax,VIEW_W            ; si, di: row mtop + m
@@ -101,8 +107,7 @@ ENDIF
         add     si,[src]
         add     di,[dst]
         mov     ax,bx                   ; + g * PRESENT_STRIP: the strip's column
-        sub     ax,bp
-        add     ax,PRESENT_STRIPS
+        sub     ax,[plan]
         imul    ax,ax,PRESENT_STRIP
         add     si,ax
         add     di,ax
@@ -117,26 +122,26 @@ ENDIF
         dec     cx                      ; one pair fewer
         jnz     %%pair
 %%skip: inc     bx                      ; ++g
-        cmp     bx,bp
+        cmp     bx,[bp-STRIPS_END]               ; g < PRESENT_STRIPS
         jb      %%next
 %endmacro
 
-; extern "C" void asm_present_view(const u8 FRAME *src, u8 AUX *dst,
-;     const View *v, const i16 *height, u8 *rows, i32 known)
-; present_view (src/render/present.cpp): per strip the tallest slice of
-; this frame and the last; then, top to bottom, each strip's rows above the
-; band all strips need, that band as whole rows, each strip's rows below.  The strips' heights are kept on
-; the stack (SS:BP) while DS:SI = GS:src and ES:DI = FS:dst move.
-PROC    asm_present_view src:word, dst:word, v:word, height:word, rows:word, known:dword
-        USES    ebp, ebx, esi, edi, ds, es
+; extern "C" void asm_present_plan(const View *v, const i16 *height,
+;     u8 *rows, i32 known, PresentPlan *plan)
+; present_plan (src/render/present.cpp): per strip the tallest slice of
+; this frame and the last into plan->h, the smallest of them into plan->m,
+; the largest into plan->tallest, their sum into plan->sum.
+PROC    asm_present_plan v:word, height:word, rows:word, known:dword, plan:word
+        USES    ebp, ebx, esi, edi
         BPFRAME                         ; bp = sp: the arguments through bp
-        sub     sp,PRESENT_STRIPS+2     ; u8 h[PRESENT_STRIPS] at bp - PRESENT_STRIPS, mtop below
         mov     si,[v]                  ; si = &v->slice[0]
-        mov     dx,VIEW_H               ; dl = m = VIEW_H
+        mov     dx,VIEW_H               ; dl = m = VIEW_H, dh = tallest = 0
         xor     di,di                   ; di = g = 0
+        mov     bx,[plan]               ; plan->sum = 0
+        mov     [word bx+PresentPlan.sum],di
 ; register map of the strip loop:
 ;   ds:si = &v->slice[g * PRESENT_STRIP]    di = g    ax = d, then h
-;   bx = &height[d], then rows    cl = rows[g]    dl = m
+;   bx = &height[d], then rows, then plan    cl = rows[g]    dl = m    dh = tallest
 @@strip:
         mov     ax,[si+Slice.distance]  ; d = nearest slice of the strip
 %assign k 1
@@ -152,40 +157,63 @@ PROC    asm_present_view src:word, dst:word, v:word, height:word, rows:word, kno
         cmp     ax,VIEW_H               ; if (r > VIEW_H) r = VIEW_H
         jle     short @@clip
         mov     ax,VIEW_H
-@@clip: mov     bx,[rows]               ; h[g] = max(rows[g], r), rows[g] = r
+@@clip: mov     bx,[rows]               ; h = max(rows[g], r), rows[g] = r
         mov     cl,[bx+di]
         mov     [bx+di],al
         cmp     cl,al
         jbe     short @@max
         mov     al,cl
-@@max:  mov     [bp+di-PRESENT_STRIPS],al
-        cmp     al,dl                   ; m = min(m, h[g])
+@@max:  mov     bx,[plan]               ; plan->h[g] = h
+        mov     [bx+di+PresentPlan.h],al
+        add     [bx+PresentPlan.sum],ax ; plan->sum += h (ah = 0: h <= VIEW_H)
+        cmp     al,dl                   ; m = min(m, h)
         jae     short @@min
         mov     dl,al
-@@min:  inc     di                      ; ++g
+@@min:  cmp     al,dh                   ; tallest = max(tallest, h)
+        jbe     short @@most
+        mov     dh,al
+@@most: inc     di                      ; ++g
         cmp     di,PRESENT_STRIPS
         jb      @@strip
         cmp     [dword known],0         ; !known: m = VIEW_H (all rows whole)
-        jne     short @@band
+        jne     short @@store
         mov     dl,VIEW_H
-@@band: xor     dh,dh                   ; dx = m
+@@store:
+        mov     [bx+PresentPlan.m],dl   ; plan->m = m
+        mov     [bx+PresentPlan.tallest],dh ; plan->tallest = tallest
+        RET
+ENDP    asm_present_plan
+
+; extern "C" void asm_present_view(const u8 FRAME *src, u8 AUX *dst,
+;     const PresentPlan *plan)
+; present_view (src/render/present.cpp): top to bottom, each strip's rows
+; above the band all strips need, that band as whole rows, each strip's
+; rows below.  The plan is read through SS (DGROUP) while DS:SI = GS:src
+; and ES:DI = FS:dst move.
+PROC    asm_present_view src:word, dst:word, plan:word
+        USES    ebp, ebx, esi, edi, ds, es
+        BPFRAME                         ; bp = sp: the arguments through bp
+        sub     sp,STRIPS_END           ; the two locals
+        mov     bx,[plan]               ; dx = m = plan->m
+        movzx   dx,[byte bx+PresentPlan.m]
+        add     bx,PresentPlan.h+PRESENT_STRIPS ; the strips' end
+        mov     [bp-STRIPS_END],bx
         mov     bx,VIEW_H               ; bx = mtop = (VIEW_H - m) >> 1
         sub     bx,dx
         shr     bx,1
-        mov     [bp-PRESENT_STRIPS-2],bx ; kept: mtop
+        mov     [bp-MTOP],bx               ; kept: mtop
         mov     ax,fs                   ; es = AUX, ds = FRAME
         mov     es,ax
         mov     ax,gs
         mov     ds,ax
         cld
-; Top to bottom, so that after the retrace the writes stay ahead of the
-; beam: every strip's rows above the band, the band, every strip's rows
-; below it.
+; Top to bottom, so that the writes keep to one side of the beam: every
+; strip's rows above the band, the band, every strip's rows below it.
         cmp     dx,VIEW_H               ; m == VIEW_H: every row goes whole
         jae     short @@whole
         STRIPS  1                       ; the rows above the band
 @@whole:
-        mov     bx,[bp-PRESENT_STRIPS-2] ; si, di: row mtop
+        mov     bx,[bp-MTOP]               ; si, di: row mtop
         imul    si,bx,VIEW_W
         add     si,[src]
         imul    di,bx,SCREEN_W

@@ -64,6 +64,7 @@ void set_palette(const u8 *rgb); // 256 x RGB, 6 bits each
 void bind_aux(Far f);            // FS = f.seg (DOS)
 void bind_frame(Far f);          // GS = f.seg (DOS)
 void wait_retrace();             // until a vertical retrace begins (port 3DAh)
+bool in_retrace();               // a vertical retrace now (port 3DAh)
 
 // ---- input and time -------------------------------------------------------
 void input_open(); // int 9, int 1Bh, int 23h

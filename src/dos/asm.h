@@ -4,6 +4,7 @@
 // (cmake/dos.cmake, docs/asm.md); src/dos/routines.cpp asserts the layout.
 #pragma once
 #include "render/draw.h"
+#include "render/present.h"
 #include "variants/variants.h"
 
 extern "C" {
@@ -37,7 +38,8 @@ void asm_view_float(const WallMaps *w, i32 x, i32 y, i32 angle, View *v, const i
 void asm_draw_walls(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);
 void asm_fill_floor_ceiling(u8 FRAME *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor);
 void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
-void asm_present_view(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);
+void asm_present_plan(const View *v, const i16 *height, u8 *rows, i32 known, PresentPlan *p);
+void asm_present_view(const u8 FRAME *src, u8 AUX *dst, const PresentPlan *p);
 // walls_textured_lit with the colormap at light_map(), for side_mask 1 and
 // shift LIGHT_SHIFT (both), side_mask 0 (dist) or shift NO_LIGHT_SHIFT (side)
 void asm_walls_lit_both(const View *v, const i16 *height, const u8 AUX *textures, u8 FRAME *screen);

@@ -385,13 +385,16 @@ void set_palette(const u8 *rgb)
 // Input status 1 (3DAh) bit 3 is set while the beam returns to the top.  A
 // retrace already under way may be about to end, so wait for its end, then
 // for the next one's start: the blit that follows runs ahead of the beam.
+constexpr u16 INPUT_STATUS_1 = 0x3DA;
+constexpr u8 VRETRACE = 0x08;
+
 void wait_retrace()
 {
-    constexpr u16 INPUT_STATUS_1 = 0x3DA;
-    constexpr u8 VRETRACE = 0x08;
     while (inb(INPUT_STATUS_1) & VRETRACE) {}
     while (!(inb(INPUT_STATUS_1) & VRETRACE)) {}
 }
+
+bool in_retrace() { return inb(INPUT_STATUS_1) & VRETRACE; }
 
 void bind_aux(Far f) { __asm__ volatile("movw %0, %%fs" : : "rm"(f.seg) : "memory"); }
 void bind_frame(Far f) { __asm__ volatile("movw %0, %%gs" : : "rm"(f.seg) : "memory"); }

@@ -13,6 +13,7 @@ static_assert(sizeof(Slice) == 8 && __builtin_offsetof(Slice, distance) == 2 && 
                   __builtin_offsetof(Slice, side) == 6,
               "Slice layout");
 static_assert(sizeof(View) == VIEW_W * 8, "View layout");
+static_assert(__builtin_offsetof(PresentPlan, h) == 0, "asm_present_view: &plan->h[g] - plan is g");
 static_assert(!GAME_VIEW || (LIGHT_BUFFER == 40050 && LIGHT_BUFFER + TEX <= LIGHT_OFFSET),
               "asm/draw.asm: LIGHT_BUFFER");
 static_assert(LIGHT_OFFSET % 256 == 0 && LIGHT_SHIFT == 7, "asm_walls_lit_*: the row is (d * 2) >> 8 in BH");
@@ -74,6 +75,7 @@ const Routines FAST_ROUTINES = {asm_gen_view,
                                 float_asm,
                                 asm_fill_floor_ceiling,
                                 asm_blit,
+                                asm_present_plan,
                                 asm_present_view,
 #ifdef RC_NO_EFFECTS // effects.h: plan_for
                                 {textured_asm, textured_asm, textured_asm, textured_asm}};

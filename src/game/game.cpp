@@ -219,9 +219,10 @@ struct Session {
 };
 
 // The seed's EventLoop: input, movement, one frame, until ESC (or the end
-// of the recording, the benchmark path, or /FRAMES).  Every blit but
-// /BENCH's (without /VSYNC) starts in a vertical retrace, so no frame on
-// the screen holds two; the wait is timed apart from the four stages.
+// of the recording, the benchmark path, or /FRAMES).  Every present but
+// /BENCH's (without /VSYNC) races the beam (Beam, present.h), so no frame on
+// the screen holds two and none waits for a whole refresh; the wait is
+// timed apart from the four stages.
 Stats event_loop(Engine *e, Session *s)
 {
     plat::input_open();
@@ -232,6 +233,10 @@ Stats event_loop(Engine *e, Session *s)
     Stats st{plat::free_kb(), 0, 0, 0};
     st.startup = plat::clock(); // timer_open in game_main: ~ the program's start
     st.vsync = !s->o.bench || s->o.vsync;
+    Beam beam;
+    beam.race = st.vsync;
+    beam_sync(&beam);
+    beam_time(e, &beam);
     e->times = StageTimes{};
     u32 start = plat::ticks();
     FrameInput in;
@@ -242,8 +247,7 @@ Stats event_loop(Engine *e, Session *s)
         s->game_ticks += in.ticks;
         e->face = (int)(s->game_ticks / FACE_TICKS % FACE_FRAMES);
         render_frame(e);
-        if (st.vsync) plat::wait_retrace();
-        present_frame(e);
+        present_frame(e, &beam);
         ++st.frames;
         if (in.presses & PRESS_SHOT) screenshot(e);
         if (s->o.dump && st.frames % s->o.dump == 0) {
@@ -254,6 +258,7 @@ Stats event_loop(Engine *e, Session *s)
         s->logged(st.frames, e->pov);
     }
     st.ticks = plat::ticks() - start;
+    st.shown = beam.shown;
     st.memory_end_kb = plat::free_kb();
     s->close();
     return st;

@@ -14,7 +14,7 @@ const char HELP_TEXT[] = "RAYCASTR [scene] [switches]  ray casting after Raycast
                          "  /C              draw with the C++ routines, not the 386 assembly ones\n"
                          "  /SELFTEST       compare the assembly routines with the C++ ones, exit\n"
                          "  /BENCH          walk the benchmark path (no keys), report stage times\n"
-                         "  /VSYNC          /BENCH waits for the retrace too, as play does\n"
+                         "  /VSYNC          /BENCH races the beam too, as play does\n"
                          "  /RECORD:file    record the keys of every frame\n"
                          "  /PLAY:file      play a recording back (ESC stops it)\n"
                          "  /DUMP:n         with /PLAY or /BENCH: save every n-th frame as Dnnnnnnn.PCX\n"

@@ -29,6 +29,9 @@ void report(const Stats &s, const Pov &pov, const StageTimes *stages)
     i64 fps100 = s.ticks ? (i64)s.frames * 1193182 * 100 / ((i64)s.ticks * 65536) : 0; // 18.2065 Hz
     t.clear();
     say(t.str("Frame rate: ").fixed(fps100, 2, 6).str(" f/s\n"));
+    i64 shown100 = s.ticks ? (i64)s.shown * 1193182 * 100 / ((i64)s.ticks * 65536) : 0;
+    t.clear();
+    say(t.str("Shown: ").fixed(shown100, 2, 6).str(" f/s\n"));
     t.clear();
     t.str("Position: ").num(pov.x >> 16).chr(' ').num(pov.y >> 16).chr(' ');
     say(t.fixed((i64)pov.angle * 100 / DEG, 2).nl());

@@ -6,10 +6,12 @@
 // What the frame loop measured.  Memory is the largest free DOS block when
 // the walk starts and when it ends, in KB; ticks are 18.2 Hz BIOS ticks.
 // startup: plat::clock() (1193182 Hz since game_main opened the timer) when
-// the first frame was on the screen; vsync: whether each blit waited for a
-// vertical retrace (its cost: /BENCH against /BENCH /VSYNC).
+// the first frame was on the screen; vsync: whether each present raced the
+// beam (its cost: /BENCH against /BENCH /VSYNC); shown: the frames that
+// reached the screen (at most one a refresh: Beam).
 struct Stats {
     u32 memory_kb, frames, ticks, memory_end_kb;
+    u32 shown = 0;
     u32 startup = 0;
     bool vsync = false;
 };

@@ -6,4 +6,4 @@
 
 const Routines FAST_ROUTINES = {
     gen_view,           view_fine, view_dda,     view_float,
-    fill_floor_ceiling, blit,      present_view, {walls_textured, walls_textured_lit, walls_flat, walls_flat_lit}};
+    fill_floor_ceiling, blit,      present_plan, present_view, {walls_textured, walls_textured_lit, walls_flat, walls_flat_lit}};

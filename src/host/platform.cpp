@@ -145,6 +145,7 @@ void video_close() {}
 Far video_mem() { return Far{0xA000, (uptr)video}; }
 void set_palette(const u8 *rgb) { memcpy(palette, rgb, sizeof palette); }
 void wait_retrace() {}
+bool in_retrace() { return false; }
 void bind_aux(Far) {}
 void bind_frame(Far) {}
 

@@ -217,7 +217,9 @@ void render_frame(Engine *e)
 // one's rows include a shorter one's: a column can differ only within the
 // taller of its two slices (present_view).  The first frame, and a frame
 // after present_screen or /SELFTEST's spoiling (face_drawn == 0), go whole.
-void present_frame(Engine *e)
+// With a racing beam, the copy waits until it can race it (beam_wait); the
+// wait is not the present's time.  Any beam counts the frames shown.
+void present_frame(Engine *e, Beam *beam)
 {
     u32 t = plat::clock();
     Far video = plat::video_mem();
@@ -225,16 +227,49 @@ void present_frame(Engine *e)
     plat::bind_frame(e->frame);
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     u8 AUX *screen = aux_ptr<u8>(video);
-    active_routines->present_view(frame, screen + VIEW_Y * SCREEN_W + VIEW_X, &e->view, e->heights.height,
-                                  e->strip_rows, e->view_known && e->face_drawn != 0);
+    PresentPlan plan;
+    active_routines->present_plan(&e->view, e->heights.height, e->strip_rows, e->view_known && e->face_drawn != 0,
+                                  &plan);
+    bool face = e->plan.face && e->face + 1 != e->face_drawn;
+    u32 start = plat::clock();
+    if (beam && beam->race) {
+        for (u32 wait = beam_wait(beam, start, &plan, face ? FACE_BYTES : 0); plat::clock() - start < wait;) {}
+        u32 now = plat::clock();
+        t += now - start; // the wait is not the present's
+        start = now;
+    }
+    active_routines->present_view(frame, screen + VIEW_Y * SCREEN_W + VIEW_X, &plan);
     e->view_known = true;
-    if (e->plan.face && e->face + 1 != e->face_drawn) {
+    if (face) {
         active_routines->blit(frame + FACE_OFFSET + e->face * FACE_BYTES, FACE_W, screen + FACE_Y * SCREEN_W + FACE_X,
                               FACE_W, FACE_H);
         e->face_drawn = e->face + 1;
     }
     if (!e->plan.face) e->face_drawn = -1;
+    if (beam) beam_presented(beam, plat::clock());
     e->times.present += lap(&t);
+}
+
+// The frame on the screen sent again (nothing changes there): once as whole
+// rows, once as strips, each timed.
+void beam_time(Engine *e, Beam *b)
+{
+    Far video = plat::video_mem();
+    plat::bind_aux(video);
+    plat::bind_frame(e->frame);
+    PresentPlan rows, strips;
+    for (int g = 0; g < PRESENT_STRIPS; ++g) rows.h[g] = strips.h[g] = VIEW_H;
+    rows.m = rows.tallest = strips.tallest = VIEW_H;
+    strips.m = 0;
+    rows.sum = strips.sum = PRESENT_STRIPS * VIEW_H;
+    u8 AUX *view = aux_ptr<u8>(video) + VIEW_Y * SCREEN_W + VIEW_X;
+    u32 t0 = plat::clock();
+    active_routines->present_view(frame_ptr<u8>(e->frame), view, &rows);
+    u32 t1 = plat::clock();
+    active_routines->present_view(frame_ptr<u8>(e->frame), view, &strips);
+    u32 t2 = plat::clock();
+    b->row_kb = (i32)(((t1 - t0) << 10) / SCREEN_BYTES) + 1;
+    b->strip_kb = (i32)(((t2 - t1) << 10) / SCREEN_BYTES) + 1;
 }
 
 void present_screen(Engine *e)

@@ -58,7 +58,8 @@ bool engine_precision(Engine *e, Precision p, Text *err);
 
 void render_frame(Engine *e);   // GenView + DrawFrame into ScreenBuffer
 void forget_fill(Engine *e);    // the ScreenBuffer is not known: fill every column, present it whole
-void present_frame(Engine *e);  // ScreenBuffer + face onto the screen
+void present_frame(Engine *e, Beam *beam = nullptr); // ScreenBuffer + face onto the screen, racing `beam`
+void beam_time(Engine *e, Beam *b); // what a present takes (Beam): the screen must be the ScreenBuffer's
 void present_screen(Engine *e); // layout, then present_frame
 
 // Output of the batch switches.

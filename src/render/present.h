@@ -41,13 +41,57 @@ constexpr int PRESENT_STRIP = 8;
 constexpr int PRESENT_STRIPS = VIEW_W / PRESENT_STRIP;
 static_assert(VIEW_W % PRESENT_STRIP == 0 && PRESENT_STRIP % 4 == 0 && PRESENT_STRIPS % 2 == 0, "present strips");
 
-// The ScreenBuffer `src` into the view at `dst` (stride SCREEN_W), only
-// what can differ from the last ScreenBuffer presented: `rows` holds each
-// strip's tallest slice of that frame (rows, <= VIEW_H; replaced by this
-// frame's).  !known: all of it (the screen is not the last ScreenBuffer).
-// See present_frame (engine.cpp).
-void present_view(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);
+// What present_view sends: per strip, h = the rows of the tallest slice of
+// this frame or the last (<= VIEW_H); m = the smallest h, the band of
+// whole rows every strip needs; tallest, the largest h; sum, all the h
+// (so the strips send PRESENT_STRIP * (sum - PRESENT_STRIPS * m) bytes).
+struct PresentPlan {
+    u8 h[PRESENT_STRIPS];
+    u8 m, tallest;
+    u16 sum;
+};
+
+// The plan for a frame whose View is `v`: `rows` holds each strip's tallest
+// slice of the last ScreenBuffer presented (rows, <= VIEW_H; replaced by
+// this frame's).  !known: all of it (the screen is not the last
+// ScreenBuffer).  See present_frame (engine.cpp).
+void present_plan(const View *v, const i16 *height, u8 *rows, i32 known, PresentPlan *p);
+
+// The ScreenBuffer `src` into the view at `dst` (stride SCREEN_W) as `p`
+// says, top to bottom: each strip's rows above the band, the band, each
+// strip's rows below it.
+void present_view(const u8 FRAME *src, u8 AUX *dst, const PresentPlan *p);
 
 // Copies `rows` rows of `width` bytes from src (stride src_stride) to video
 // (stride SCREEN_W): the blit both of the above use.
 void blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
+
+// The beam (racing it: the present starts when its writes and the beam
+// stay on one side of each other for every row, so no refresh shows two
+// frames and none waits for a whole refresh).  Mode 13h scans 449 lines a
+// refresh, 400 of them shown (200 rows, each twice), the first shown line
+// BEAM_FIRST_LINE lines after the vertical retrace begins (the BIOS's CRTC
+// values: retrace start 412, total 449).
+constexpr i32 BEAM_LINES = 449, BEAM_FIRST_LINE = 449 - 412, BEAM_ROW_LINES = 2;
+
+// From the PIT (plat::clock()): a vertical retrace began at `anchor`, one
+// refresh is `period` clocks (0: no retrace seen, as on the host: frames
+// go at once); `row16`, the clocks the beam takes for a screen row, 16.16.
+// What a present takes, timed once (beam_time, engine.cpp): `row_kb` PIT
+// clocks per 1024 bytes sent as whole rows (the band, the face),
+// `strip_kb` per 1024 bytes of strips (8 bytes a row, so more a byte).
+// `refresh`: the refresh the last present ended in; `shown` counts the
+// presents that ended in a refresh of their own (the frames that reached
+// the screen).  present_frame (engine.cpp) keeps it.
+struct Beam {
+    u32 anchor = 0, period = 0, row16 = 0, refresh = ~0u, shown = 0;
+    i32 row_kb = 0, strip_kb = 0;
+    bool race = false; // wait for the beam (else present at once, and only count)
+};
+
+void beam_sync(Beam *b);
+// The PIT clocks to wait from `now` before the present of `p` (and, when
+// face_bytes, the face) may start.
+u32 beam_wait(const Beam *b, u32 now, const PresentPlan *p, i32 face_bytes);
+// After a present that ended at `end` (PIT clocks).
+void beam_presented(Beam *b, u32 end);

@@ -8,6 +8,7 @@
 #pragma once
 #include "render/cast.h"
 #include "render/effects.h"
+#include "render/present.h"
 #include "render/tables.h"
 #include "variants/variants.h"
 
@@ -21,7 +22,8 @@ struct Routines {
     void (*gen_float)(const WallMaps *w, i32 x, i32 y, i32 angle, View *v);
     void (*fill_floor_ceiling)(u8 FRAME *screen, const View *v, const i16 *height, i16 *rows, u8 ceiling, u8 floor);
     void (*blit)(const u8 FRAME *src, u32 src_stride, u8 AUX *dst, i32 width, i32 rows);
-    void (*present_view)(const u8 FRAME *src, u8 AUX *dst, const View *v, const i16 *height, u8 *rows, i32 known);
+    void (*present_plan)(const View *v, const i16 *height, u8 *rows, i32 known, PresentPlan *p);
+    void (*present_view)(const u8 FRAME *src, u8 AUX *dst, const PresentPlan *p);
     // The render plan's wall drawers, by WallKind (effects.h, draw.h).
     WallDrawer walls[WALL_KINDS];
     WallDrawer wall(WallKind k) const { return walls[(int)k]; }

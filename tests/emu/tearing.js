@@ -1,5 +1,5 @@
-// tearing.js -- no torn frames (issue 14): a burst of screenshots of
-// RAYCASTR.EXE at 3000 cycles while it turns on the spot.  Every frame it
+// tearing.js -- no torn frames: a burst of screenshots of RAYCASTR.EXE at
+// 3000 cycles while it turns on the spot (the present races the beam).  Every frame it
 // draws is in its /LOG; raycastr-host renders each logged POV, and every
 // screenshot's 240x120 view must equal one of them whole.  A screenshot
 // whose top half is one frame and bottom half another would match none.
@@ -15,7 +15,7 @@ const { harness, paths } = require("./common");
 const { screenOf } = require("../../tools/harness/lib/screen");
 
 const VIEW = { x: 20, y: 40, w: 240, h: 120 };   // src/base/config.h, the 240x120 game view
-const SHOTS = 40;
+const SHOTS = 200;
 
 // The view rectangle of an RGBA screen at 640x400, as one string.
 function viewOf(shot) {
@@ -37,7 +37,7 @@ test("tearing", async () => {
     keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { press: "RIGHT" }, { wait: 300 }, ...burst,
       { release: "RIGHT" }, { hold: "ESC", ms: 150 }] });
   check(r.errorlevel === 0, `errorlevel ${r.errorlevel}`);
-  check(r.lines.includes("Retrace: waited"), "the report says every blit waited for the retrace");
+  check(r.lines.includes("Retrace: waited"), "the report says every present waited for the beam");
   const povs = new Set(["224,288,0.00"]);   // DEMO.SCN's start: the first frame
   for (const line of r.files["POV.TXT"].toString("latin1").split(/\r?\n/).filter(Boolean)) {
     const [, x, y, deg] = line.split(" ");
@@ -46,13 +46,14 @@ test("tearing", async () => {
   check(povs.size > 10, `the log holds ${povs.size} POVs while turning`);
 
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "tearing-"));
-  const top = new Map(), bottom = new Map(), whole = new Set();
+  const top = new Map(), bottom = new Map(), whole = new Set(), frames = new Map();
   let i = 0;
   for (const pov of povs) {
     const out = path.join(dir, `f${i++}.pcx`);
     execFileSync(host, [path.join(data, "DEMO.SCN"), `/POV:${pov}`, `/SHOT:${out}`]);
     const rows = viewOf(screenOf(harness.decodePcx(fs.readFileSync(out))));
     whole.add(rows.join(""));
+    frames.set(pov, rows);
     top.set(rows.slice(0, VIEW.h / 2).join(""), pov);
     bottom.set(rows.slice(VIEW.h / 2).join(""), pov);
   }
@@ -63,7 +64,10 @@ test("tearing", async () => {
     if (whole.has(key)) continue;
     const t = top.get(rows.slice(0, VIEW.h / 2).join("")), b = bottom.get(rows.slice(VIEW.h / 2).join(""));
     ++torn;
-    console.log(`shot ${s.name}: not one frame (top from ${t ?? "none"}, bottom from ${b ?? "none"})`);
+    // Where it tears: the first view row that differs from the frame its top is.
+    const first = t ? frames.get(t).findIndex((row, y) => row !== rows[y]) : -1;
+    const colours = new Set(rows.join("").match(/[\s\S]{4}/g)).size;
+    console.log(`shot ${s.name}: not one frame (top from ${t ?? "none"}, bottom from ${b ?? "none"}; torn at view row ${first}; ${colours} colours)`);
   }
   check(distinct.size > 5, `the burst saw ${distinct.size} different frames (it was turning)`);
   check(torn === 0, `${torn} of ${r.shots.length} screenshots hold two frames`);

@@ -165,6 +165,13 @@ int main(int argc, char **argv)
         FIELD(s, View, slice, "Slice[VIEW_W]");
     }
     {
+        Struc s("PresentPlan", sizeof(PresentPlan)); // render/present.h
+        FIELD(s, PresentPlan, h, "u8[PRESENT_STRIPS]: rows per strip");
+        FIELD(s, PresentPlan, m, "u8: the smallest h, the band's rows");
+        FIELD(s, PresentPlan, tallest, "u8: the largest h");
+        FIELD(s, PresentPlan, sum, "u16: all the h");
+    }
+    {
         Struc s("TrigTables", sizeof(TrigTables)); // render/tables.h, in AUX
         FIELD(s, TrigTables, sine, "fix2_30 sin a");
         FIELD(s, TrigTables, cosine, "fix2_30 cos a");
