@@ -9,14 +9,17 @@
 // the first frame was on the screen; vsync: whether each present raced the
 // beam (its cost: /BENCH against /BENCH /VSYNC); shown: the frames that
 // reached the screen (at most one a refresh: Beam).
+// paused: ticks spent in Pause, which `ticks` (and so the frame rate) leaves out.
 struct Stats {
     u32 memory_kb, frames, ticks, memory_end_kb;
     u32 shown = 0;
+    u32 paused = 0;
     u32 startup = 0;
     bool vsync = false;
 };
 
-// "Raycasting Performance" ... "Memory at end", "Start-up", "Retrace", then,
+// "Raycasting Performance" ... "Memory at end", "Start-up", "Retrace",
+// "Paused" (only after a pause), then,
 // with `stages`, the milliseconds per frame of each stage (cast, fill,
 // walls, present).
 void report(const Stats &s, const Pov &pov, const StageTimes *stages);
