@@ -124,6 +124,8 @@ void present_layout(u8 AUX *video)
 
 // ---- the beam ---------------------------------------------------------------
 
+constexpr u32 BEAM_REMEASURE = 64;
+
 // One refresh is `clocks` PIT clocks (under 1000: no retrace was seen).
 static void set_period(Beam *b, u32 clocks)
 {
@@ -216,11 +218,12 @@ void beam_presented(Beam *b, u32 end)
         ++b->shown;
         return;
     }
-    // Kept in step: in a retrace now (its 2 lines), the refresh is measured
-    // over the refreshes since the anchor and the anchor put here.
+    // Kept in step: in a retrace now (its 2 lines), the anchor is put here,
+    // and over BEAM_REMEASURE refreshes or more since the last, the refresh
+    // is measured again (the anchor's 2 lines of doubt then weigh little).
     if (plat::in_retrace()) {
         u32 n = (end - b->anchor + b->period / 2) / b->period;
-        if (n) set_period(b, (end - b->anchor) / n);
+        if (n >= BEAM_REMEASURE) set_period(b, (end - b->anchor) / n);
         b->anchor = end;
     }
     u32 refresh = (end - b->anchor) / b->period;
