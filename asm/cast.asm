@@ -52,7 +52,6 @@
         PUBLIC  asm_gen_view
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
 
-CROSS_LIMIT EQU WORLD*10000h            ; (u32)cross must stay below: 16.16 world units
 MAX_LINES   EQU MAP_CELLS+1             ; boundaries a line crosses
 
 ; Where a direction's ray starts, made once a view (ray_east ... ray_north)
@@ -180,7 +179,7 @@ ELSE                                    ;   and LOOPZ's 11+m counts its one comp
 ENDIF
         add     esi,edx                 ; cross += step
         shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
-        and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
+        and     bl,-CELL                ; bx = (cross >> 22) * MAP_CELLS
         or      al,[bx+di]              ; f = xwall[line + k]
         loopz   %%walk                  ; f == 0 and boundaries left: next
         test    al,al                   ; f == 0: nothing within reach

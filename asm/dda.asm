@@ -20,7 +20,7 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View TrigTables WallMaps CameraTables
-        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE, FAR_LIMIT
+        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE
 
         PUBLIC  asm_view_dda
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)

@@ -12,12 +12,10 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View WallMaps FineTables
-        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE, FAR_LIMIT
+        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE
 
         PUBLIC  asm_view_fine
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
-
-CROSS_LIMIT EQU WORLD*10000h            ; (u32)cross must stay below: 16.16 world units
 
         UDATASEG                        ; dwords, then words: aligned
 pov_x16         dd ?                    ; x << 16
@@ -114,7 +112,7 @@ fine_none:
 %macro FINE_LINE 1
 IF %1 = 0
         shld    ebx,esi,16              ; bx = cross >> 16
-        and     bl,0C0h                 ; bx = (cross >> 22) * MAP_CELLS
+        and     bl,-CELL                ; bx = (cross >> 22) * MAP_CELLS
 ELSE
         shld    ebx,esi,10              ; bx low 10 bits = cross >> 22
         and     bx,MAP_CELLS-1          ; bx = cross >> 22

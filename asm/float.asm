@@ -18,7 +18,7 @@
         P386
         P387
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View WallMaps
-        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE, FAR_LIMIT
+        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE
 
         PUBLIC  asm_view_float
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)

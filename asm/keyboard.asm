@@ -13,13 +13,12 @@
         INCLUDE "tasm.inc"
         IDEAL
         P386
-        INCLUDE "layout.inc"            ; KEY_PAUSE
+        INCLUDE "layout.inc"            ; KEY_CTRL KEY_E0 KEY_PAUSE
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
         PUBLIC  kb_state, kb_hit, kb_break
         PUBLIC  asm_input_install, asm_input_restore, asm_break_isr
 
-CTRL      EQU   1Dh                     ; left Ctrl; right Ctrl = E0 1D
 KEY_C     EQU   2Eh
 BREAK_KEY EQU   0C6h                    ; E0 46: Break while Ctrl is held
 
@@ -52,8 +51,8 @@ PROC    kb_isr NEAR
         je      short @@ctrl
         cmp     bl,KEY_C                ; if (bl != 'C') done
         jne     short @@eoi
-@@ctrl: mov     al,[byte kb_state+CTRL] ; al = left Ctrl | right Ctrl
-        or      al,[byte kb_state+80h+CTRL]
+@@ctrl: mov     al,[byte kb_state+KEY_CTRL] ; al = left Ctrl | right Ctrl
+        or      al,[byte kb_state+KEY_E0+KEY_CTRL]
         or      [byte kb_break],al      ; kb_break |= ctrl held
         jmp     short @@eoi
 @@e0:   mov     [byte kb_prefix],80h    ; next code is an E0 key

@@ -4,8 +4,6 @@
 ; with its own scratch (far_entry, slice_ptr), so no variable is shared
 ; between two variants.
 
-FAR_LIMIT   EQU 20000000h               ; 8192 units in 16.16: beyond any ray inside the map
-
 ; The near entry %1 (in .text) for the FAR PROC %2 (in the variants segment,
 ; CODESEG variants, src/dos/raycastr.ld: the paragraphs right after .text,
 ; __variants_paras from CS): it calls %2 far, the arguments in place.  The

@@ -3,6 +3,7 @@
 #include "platform.h"
 #include "base/exitcode.h"
 #include "dos/asm.h"
+#include "game/keys.h"
 
 namespace plat {
 namespace {
@@ -112,22 +113,22 @@ void sync_bios_shift_flags()
 {
     auto held = [](u8 k) { return kb_state[k] != 0; };
     u8 f = (u8)(bios8(KB_FLAGS) & 0xF0);
-    if (held(0x36)) f |= 0x01;
-    if (held(0x2A)) f |= 0x02;
-    if (held(0x1D) || held(0x9D)) f |= 0x04;
-    if (held(0x38) || held(0xB8)) f |= 0x08;
+    if (held(key::RSHIFT)) f |= 0x01;
+    if (held(key::LSHIFT)) f |= 0x02;
+    if (held(key::CTRL) || held(key::E0 | key::CTRL)) f |= 0x04;
+    if (held(key::ALT) || held(key::E0 | key::ALT)) f |= 0x08;
     set_bios8(KB_FLAGS, f);
     u8 f2 = 0;
-    if (held(0x1D)) f2 |= 0x01;
-    if (held(0x38)) f2 |= 0x02;
+    if (held(key::CTRL)) f2 |= 0x01;
+    if (held(key::ALT)) f2 |= 0x02;
     if (held(0x46)) f2 |= 0x10;
     if (held(0x45)) f2 |= 0x20;
     if (held(0x3A)) f2 |= 0x40;
     if (held(0x52) || held(0xD2)) f2 |= 0x80;
     set_bios8(KB_FLAGS2, f2);
     u8 f3 = (u8)(bios8(KB_FLAGS3) & 0xF0); // clears the E0 / E1 prefix state
-    if (held(0x9D)) f3 |= 0x04;
-    if (held(0xB8)) f3 |= 0x08;
+    if (held(key::E0 | key::CTRL)) f3 |= 0x04;
+    if (held(key::E0 | key::ALT)) f3 |= 0x08;
     set_bios8(KB_FLAGS3, f3);
 }
 

@@ -22,8 +22,6 @@
 #include "render/cast.h"
 
 namespace {
-constexpr u32 CROSS_LIMIT = (u32)WORLD << 16; // cross coordinate must stay below
-
 bool faces_east(i32 a) { return a < ANGLE_90 || a > ANGLE_270; }
 bool faces_south(i32 a) { return a > 0 && a < ANGLE_180; }
 i32 abs32(i32 v) { return v < 0 ? -v : v; }

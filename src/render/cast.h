@@ -19,6 +19,8 @@ struct AxisHit {
 // below it).  It is the own cross's unit along the face, except at the far
 // end of that face below -- the own cross exactly on the line -- where it
 // is the face's last unit, TEX - 1, never the next face's 0.
+// A walk's 16.16 cross coordinate at or beyond it (unsigned) has left the map.
+constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;
 constexpr fix16_16 CELL_FRACTION = ((fix16_16)CELL << 16) - 1; // the 16.16 bits below a grid line
 inline u8 face_column(fix16_16 walked, fix16_16 bias)
 {

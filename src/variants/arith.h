@@ -6,7 +6,6 @@
 #include "render/cast.h"
 
 constexpr i32 NOTHING = 0x7FFFFFFF;
-constexpr i32 FAR_LIMIT = 1 << 29; // 8192 units in 16.16: beyond any ray inside the map
 
 inline i32 abs32(i32 v) { return v < 0 ? -v : v; }
 

@@ -5,8 +5,6 @@
 
 namespace {
 
-constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;
-
 // round(num / den * 2^frac) by binary long division (num, den < 2^63, the
 // quotient below 2^31): no FPU, no 64-bit divisor beyond what rt.cpp has.
 u32 div_round(u64 num, u64 den, int frac)

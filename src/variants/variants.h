@@ -14,6 +14,10 @@
 #include "base/text.h"
 
 enum class Precision : u8 { SEED, FINE, DDA, FLOAT };
+
+// fine's and dda's cap of a 16.16 distance along a ray: 8192 units, beyond
+// any ray inside the map.
+constexpr i32 FAR_LIMIT = 1 << 29;
 constexpr int PRECISIONS = 4;
 extern const char *const PRECISION_NAMES[PRECISIONS];     // "seed", "fine", "dda", "float"
 bool precision_by_name(const char *name, Precision *out); // case-insensitive

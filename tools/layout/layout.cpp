@@ -144,6 +144,7 @@ int main(int argc, char **argv)
     line("; render/map.h, render/cast.h, render/draw.h, render/present.h, render/effects.h");
     constant("EDGE", EDGE, "the map border's face");
     constant("CELL_FRACTION", CELL_FRACTION, "a 16.16 cross's bits below a grid line (0: on the line)");
+    constant("CROSS_LIMIT", CROSS_LIMIT, "(u32)cross must stay below: 16.16 world units");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The colormap and the lit drawer's column buffer (FRAME, 16 bits); with
     // LIGHT_IN_DGROUP (320x160) the colormap is light_dgroup instead.
@@ -183,10 +184,13 @@ int main(int argc, char **argv)
         FIELD(s, WallMaps, ywall, "ywall[k * 64 + column]");
     }
     line("; game/keys.h");
+    constant("KEY_CTRL", key::CTRL, "left Ctrl; right Ctrl is KEY_E0 + KEY_CTRL", "key::CTRL");
+    constant("KEY_E0", key::E0, "added to the index of a code after an E0 prefix", "key::E0");
     constant("KEY_PAUSE", key::PAUSE, "kb_hit index of Pause (E1 1D 45 ...), a code no key sends", "key::PAUSE");
     line("; variants/variants.h");
     constant("FINE_ANGLES", FINE_ANGLES, "fine's angle units a turn (1/16 degree)");
     constant("FINE_Q", FINE_Q, "a quadrant of them");
+    constant("FAR_LIMIT", FAR_LIMIT, "fine's and dda's cap of a 16.16 ray distance");
     line("");
     {
         Struc s("FineTables", sizeof(FineTables)); // variants/variants.h, in AUX (/P:fine)
