@@ -12,6 +12,7 @@
 // Planted faults the emulators do not raise (int 7, 0Ch; 0Dh in 0.74) are not here:
 // tests/unit/test_fault.cpp tries their dispatch (docs/reliability.md).
 // node fault.js RAYCASTR.EXE DATA_DIR RAYCASTR.EXE.map
+// ctest: timeout 600 args EXE DATA MAP
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
