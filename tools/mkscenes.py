@@ -160,24 +160,25 @@ def demo():
 
 DEMO_EFFECTS = "textures floorceil face"
 # The demo maze under other effect sets (docs/effects.md): same map and start,
-# another effects line.  8.3 name, what it shows, effects.
+# another effects line.  8.3 name, the title (at most 31 characters,
+# src/base/scene.cpp), what it shows, effects.
 DEMO_SETS = [
-    ("DEMOFLAT.SCN", "flat-coloured walls (no textures)", "floorceil face"),
-    ("DEMOSHAD.SCN", "distance shading", "textures floorceil shading face"),
-    ("DEMOSIDE.SCN", "Y walls one light level darker", "textures floorceil sidelight face"),
-    ("DEMOLIT.SCN", "shading and sidelight", "textures floorceil shading sidelight face"),
-    ("DEMOFLSH.SCN", "flat walls with shading and sidelight", "floorceil shading sidelight face"),
-    ("DEMOFOG.SCN", "walls fading into grey fog, floor and ceiling grey", "textures floorceil fog face"),
-    ("DEMOBARE.SCN", "textured walls only: no floor or ceiling fill, no face", "textures"),
+    ("DEMOFLAT.SCN", "Demo maze, flat walls", "flat-coloured walls (no textures)", "floorceil face"),
+    ("DEMOSHAD.SCN", "Demo maze, distance shading", "distance shading", "textures floorceil shading face"),
+    ("DEMOSIDE.SCN", "Demo maze, darker Y walls", "Y walls one light level darker", "textures floorceil sidelight face"),
+    ("DEMOLIT.SCN", "Demo maze, shading + sidelight", "shading and sidelight", "textures floorceil shading sidelight face"),
+    ("DEMOFLSH.SCN", "Demo maze, flat walls lit", "flat walls with shading and sidelight", "floorceil shading sidelight face"),
+    ("DEMOFOG.SCN", "Demo maze in grey fog", "walls fading into grey fog, floor and ceiling grey", "textures floorceil fog face"),
+    ("DEMOBARE.SCN", "Demo maze, bare walls", "textured walls only: no floor or ceiling fill, no face", "textures"),
 ]
 
 
-def demo_set(name, what, effects, m):
+def demo_set(name, title, what, effects, m):
     header = [
         "%s -- the demo maze (DEMO.SCN's map and start) with %s:" % (name, what),
         "effects %s.  Written by tools/mkscenes.py; see docs/effects.md." % effects,
     ]
-    return scene_text(header, "Demo maze", (3, 4, 0), effects, m)
+    return scene_text(header, title, (3, 4, 0), effects, m)
 
 
 def hard():
@@ -215,7 +216,7 @@ def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "data")
     demo_text, demo_map = demo()
     scenes = [("FIG1.SCN", fig1()), ("DEMO.SCN", demo_text), ("HARD.SCN", hard())]
-    scenes += [(name, demo_set(name, what, fx, demo_map)) for name, what, fx in DEMO_SETS]
+    scenes += [(name, demo_set(name, title, what, fx, demo_map)) for name, title, what, fx in DEMO_SETS]
     for name, text in scenes:
         with open(os.path.join(out, name), "w", newline="\n") as f:
             f.write(text)
