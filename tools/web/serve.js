@@ -33,9 +33,17 @@ function handler(root) {
         console.error(`serve.js: 404 ${rel}`);
         return send(404, `no ${rel}\n`);
       }
+      // no-cache: the browser keeps the file but asks each time; an
+      // unchanged one costs a 304 and no body (the .wasm is 7.9 MB).
+      const etag = `"${st.size.toString(16)}-${Math.floor(st.mtimeMs).toString(16)}"`;
+      const headers = { "Cache-Control": "no-cache", ETag: etag, "Last-Modified": st.mtime.toUTCString() };
+      if (req.headers["if-none-match"] === etag) {
+        res.writeHead(304, headers);
+        return res.end();
+      }
       res.writeHead(200, {
-        "Content-Type": TYPES[path.extname(file).toLowerCase()] ?? "application/octet-stream",
-        "Content-Length": st.size, "Cache-Control": "no-cache",
+        ...headers, "Content-Type": TYPES[path.extname(file).toLowerCase()] ?? "application/octet-stream",
+        "Content-Length": st.size,
       });
       if (req.method === "HEAD") return res.end();
       fs.createReadStream(file).pipe(res);
