@@ -51,4 +51,4 @@ function checkReport(lines, { frames } = {}) {
   assert.ok(r.memory >= 220 && r.memory <= 640, `Memory ${r.memory}k within 220k..640k`);
 }
 
-module.exports = { harness, paths, checkReport };
+module.exports = { harness, paths, checkReport, parseReport, TICKS_PER_SECOND };

@@ -2,16 +2,25 @@
 // headless Chromium, driven by puppeteer-core: the page boots RAYCASTR.EXE
 // in DOSBox-X with dosbox.conf's settings and plays it like a person would.
 //   - every request goes to the local server (nothing from the network);
-//   - the help line links to a README the server has, the scene chooser
-//     offers every data/*.SCN;
+//   - the first picture (the page's performance mark raycastr:first-picture,
+//     from navigation) within FIRST_PICTURE_MS of page time: the mark less
+//     the time the host's other processes kept the browser's threads
+//     waiting in the run queue (Linux schedstat; see pageTime), with the
+//     wall-clock mark printed beside it; a progress line while loading;
+//   - the help line links to a README the server has; the scene chooser
+//     offers every data/*.SCN with the title and effects read from it, and
+//     no two scenes share a title;
 //   - mode 13h comes up and the keyboard focus is on the canvas;
 //   - the first frame, as the emulator itself hands it to the page (not a
 //     browser screenshot), equals tests/golden/demo_start.pcx doubled in the
 //     DAC's colours (tools/harness/lib/screen.js), the face box aside, and
 //     the canvas shows that frame;
 //   - UP held in the canvas changes the view;
-//   - ESC quits: the report read from the page has its lines, a Position
-//     ahead of the start POV (povs.txt's demo_start) in its direction;
+//   - RIGHT held from the first picture to ESC: every picture the program
+//     changed reaches the canvas (see turningRates), the live f/s readout
+//     shows the rate, and the ESC report has its lines and a Position;
+//   - the report appears once: in the screen's place, the screen hidden;
+//   - /? shows the program's list (src/game/options.cpp's HELP_TEXT);
 //   - the scene chooser starts FIG1.SCN, whose first frame is fig1_start;
 //   - switches that would redirect in DOS are refused.
 // It starts and stops the server and the browser itself, saves the page as
@@ -24,7 +33,7 @@ const os = require("os");
 const path = require("path");
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { checkReport } = require("./common");
+const { checkReport, parseReport, TICKS_PER_SECOND } = require("./common");
 const { decodePcx } = require("../../tools/harness/lib/image");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { diffImage, writeDiffPage } = require("../../tools/harness/lib/diffpage");
@@ -99,10 +108,6 @@ async function emulatorScreen(page) {
   return { width: s.width, height: s.height, data: new Uint8Array(Buffer.from(s.data, "base64")) };
 }
 
-const waitState = (page, states, ms) => page.waitForFunction(
-  (want) => want.includes(window.raycastr.state) || window.raycastr.state === "error", { timeout: ms, polling: 100 }, states)
-  .then(() => page.evaluate(() => ({ state: window.raycastr.state, error: window.raycastr.error })));
-
 // Screenshots every 300 ms until two in a row agree outside the face box
 // (the program has drawn its first frame and waits for keys); that one.
 async function settledScreen(page, ignored, ms = 20000) {
@@ -129,7 +134,98 @@ function compareGolden(check, name, got, ignored) {
   check(pixels === 0, `${name}: the page's first frame equals ${name}.pcx doubled, face box aside: ${pixels} pixels differ${where}`);
 }
 
-// Boots the page at url and waits for mode 13h.
+// The first picture's budget in page time (ms), from navigation.
+const FIRST_PICTURE_MS = 5000;
+
+// Run-queue waits of the browser's threads: every SAMPLE_MS, for each thread
+// of each process started with the test's profile, /proc's schedstat (time
+// on a CPU, time runnable but waiting for one).  The machine is shared: the
+// wait is the time other processes took from the page.
+const SAMPLE_MS = 50;
+function threadsOf(profile) {
+  const out = [];
+  for (const pid of fs.readdirSync("/proc").filter((d) => /^\d+$/.test(d))) {
+    try {
+      if (!fs.readFileSync(`/proc/${pid}/cmdline`, "utf8").includes(profile)) continue;
+      for (const tid of fs.readdirSync(`/proc/${pid}/task`)) {
+        const comm = fs.readFileSync(`/proc/${pid}/task/${tid}/comm`, "utf8").trim();
+        const [run, wait] = fs.readFileSync(`/proc/${pid}/task/${tid}/schedstat`, "utf8").split(" ").map((n) => Number(n) / 1e6);
+        out.push({ pid, tid, comm, run, wait });
+      }
+    } catch { /* the process or thread has gone */ }
+  }
+  return out;
+}
+function sampler(profile) {
+  const samples = [];
+  const take = () => {
+    const from = Date.now(), threads = threadsOf(profile);
+    samples.push({ at: (from + Date.now()) / 2, threads });   // reading /proc takes a while on a busy machine
+  };
+  take();
+  const timer = setInterval(take, SAMPLE_MS);
+  return { samples, stop: () => { clearInterval(timer); take(); } };
+}
+
+// Page time to the first picture: its mark less the time the host's other
+// processes took from the browser.  Per SAMPLE_MS interval the page's time
+// is the interval less the longest run-queue wait of any of the browser's
+// threads in it, but never less than the longest CPU time any one thread
+// had in it (the page's work cannot be quicker than its busiest thread):
+// on an idle machine that is the wall-clock interval, on a busy one the
+// work the page did.  A starved emulator never sleeps, so its share could
+// come out below the emulated time it takes on an idle machine: the
+// program's own start-up (the report's Start-up line, emulated seconds) is
+// the floor of the time from raycastr:program-started.
+function pageTime(samples, origin, marks, startup) {
+  if (!samples.at(-1).threads.some((t) => t.comm === "DedicatedWorker")) return { error: "no DedicatedWorker thread in the browser" };
+  const most = (a, b, key) => Math.max(0, ...b.threads.map((t) => t[key] - (a.threads.find((x) => x.tid === t.tid)?.[key] ?? 0)));
+  // Page time at `ms` from navigation.
+  const at = (ms) => {
+    let page = 0;
+    for (let i = 1; i < samples.length && samples[i].at <= origin + ms; i++) {
+      if (samples[i].at <= origin) continue;
+      const [a, b] = [samples[i - 1], samples[i]];
+      const span = b.at - Math.max(a.at, origin);
+      page += Math.min(span, Math.max(most(a, b, "run"), span - most(a, b, "wait")));
+    }
+    return page;
+  };
+  const started = at(marks["program-started"]);
+  const booted = started - at(marks["emulator-started"]);
+  const page = started + Math.max(at(marks["first-picture"]) - started, startup * 1000);
+  return { wall: marks["first-picture"], compiled: at(marks["wasm-compiled"]), started, booted, page };
+}
+
+// A scene's title and effects read from its file (last scene/effects line
+// before the map; effects default to textures floorceil face).
+function sceneOf(file) {
+  let title = "", effects = "textures floorceil face";
+  for (const line of fs.readFileSync(path.join(ROOT, "data", file), "utf8").split(/\r?\n/)) {
+    const [kw, ...rest] = line.trim().split(/\s+/);
+    if (!kw || kw.startsWith("#")) continue;
+    if (/^map$/i.test(kw)) break;
+    if (/^scene$/i.test(kw)) title = rest.join(" ");
+    if (/^effects$/i.test(kw)) effects = rest.join(" ").toLowerCase();
+  }
+  return { file, title, effects };
+}
+
+// The program's /? list: HELP_TEXT's string literals in options.cpp, with
+// RAYCASTR_VERSION from options.h.
+function helpText() {
+  const src = fs.readFileSync(path.join(ROOT, "src/game/options.cpp"), "utf8");
+  const version = /#define RAYCASTR_VERSION "([^"]*)"/.exec(fs.readFileSync(path.join(ROOT, "src/game/options.h"), "utf8"))[1];
+  const decl = /HELP_TEXT\[\] =([\s\S]*?);/.exec(src)[1].replace(/RAYCASTR_VERSION/g, `"${version}"`);
+  const text = [...decl.matchAll(/"((?:[^"\\]|\\.)*)"/g)].map((m) => m[1]).join("")
+    .replace(/\\n/g, "\n").replace(/\\\\/g, "\\").replace(/\\"/g, '"');
+  return text.replace(/\n$/, "").split("\n");
+}
+
+const waitFor = (page, what, fn, ms, ...args) => page.waitForFunction(fn, { timeout: ms, polling: 50 }, ...args)
+  .catch((e) => { throw new Error(`waiting for ${what}: ${e.message}`); });
+
+// Boots the page at url (the browser's processes sampled while it loads).
 async function open(browser, url, requests) {
   const page = await browser.newPage();
   page.on("request", (r) => requests.push(r.url()));
@@ -137,6 +233,17 @@ async function open(browser, url, requests) {
   await page.goto(url, { waitUntil: "load", timeout: 30000 });
   return page;
 }
+
+// The first picture: waits for the mark (or the end, or an error) and
+// reports the page's times.
+async function firstPicture(page, sampling) {
+  await waitFor(page, "the page's raycastr:first-picture mark", () => window.raycastr.marks()["first-picture"] !== null ||
+    ["quit", "error"].includes(window.raycastr.state), 120000);
+  sampling?.stop();
+  return page.evaluate(() => ({ marks: window.raycastr.marks(), origin: performance.timeOrigin, state: window.raycastr.state, error: window.raycastr.error }));
+}
+
+const fmt = (ms) => (ms / 1000).toFixed(2) + " s";
 
 test("web", async () => {
   const check = (ok, msg) => assert.ok(ok, msg);
@@ -147,16 +254,21 @@ test("web", async () => {
   const server = await serve.start(webDir);
   const requests = [];
   try {
+    // Loading: the progress line, then the first picture in page time.
+    const sampling = sampler(profile);
     const page = await open(browser, server.url, requests);
-    let s = await waitState(page, ["running"], 90000);
-    check(s.state === "running", `page reaches mode 13h (state ${s.state}${s.error ? ": " + s.error : ""})`);
-    if (s.state !== "running") return;
+    const progress = await page.$eval("#progress", (e) => e.textContent);
+    const fp = await firstPicture(page, sampling);
+    check(fp.state === "running", `page reaches mode 13h and paints (state ${fp.state}${fp.error ? ": " + fp.error : ""})`);
+    if (fp.state !== "running") return;
+    check(/\S/.test(progress) && progress !== await page.$eval("#progress", (e) => e.textContent),
+      `a progress line while loading ("${progress}"), gone with the first picture`);
     const sizes = await page.evaluate(() => window.raycastr.frameSizes.map((s) => s.join("x")));
     check(sizes.at(-1) === "640x400", `video sizes ${sizes.join(" ")} end in 640x400`);
 
     // The help line, its README link and the scene chooser.
     const help = await page.$eval("#help", (e) => e.textContent);
-    check(/Esc/.test(help) && /\/C\b/.test(help) && /\/P:/.test(help), "help line names the keys and switches");
+    check(/Esc/.test(help) && /\/C\b/.test(help) && /\/P:/.test(help) && /\/\?/.test(help), "help line names the keys and switches, /? too");
     const readme = await page.evaluate(async () => {
       const a = [...document.querySelectorAll("#help a")].find((x) => /README/i.test(x.textContent));
       if (!a) return null;
@@ -164,9 +276,17 @@ test("web", async () => {
       return { status: r.status, text: await r.text() };
     });
     check(readme?.status === 200 && /RAYCASTR/.test(readme.text), `README link serves the README (${readme?.status})`);
-    const scenes = await page.$$eval("#scene option", (os) => os.map((o) => o.value).sort());
-    const shipped = fs.readdirSync(path.join(ROOT, "data")).filter((n) => /\.scn$/i.test(n)).sort();
-    check(JSON.stringify(scenes) === JSON.stringify(shipped), `scene chooser ${scenes.join(",")} = data/*.SCN ${shipped.join(",")}`);
+    await waitFor(page, "the chooser's options", () => document.querySelectorAll("#scene option").length > 0, 30000);
+    const options = await page.$$eval("#scene option", (os) => os.map((o) => ({ file: o.value, text: o.textContent })));
+    const shipped = fs.readdirSync(path.join(ROOT, "data")).filter((n) => /\.scn$/i.test(n)).sort().map(sceneOf);
+    check(JSON.stringify(options.map((o) => o.file).sort()) === JSON.stringify(shipped.map((s) => s.file)),
+      `scene chooser ${options.map((o) => o.file).join(",")} = data/*.SCN`);
+    for (const s of shipped) {
+      const o = options.find((x) => x.file === s.file);
+      check(o && o.text.includes(s.title) && o.text.includes(s.effects), `chooser: ${s.file} with its title "${s.title}" and effects "${s.effects}" (${o?.text})`);
+    }
+    const titles = shipped.map((s) => s.title);
+    check(new Set(titles).size === titles.length && titles.every((x) => x), `every scene has its own title: ${titles.join(" | ")}`);
     const conf = await page.evaluate(() => fetch("dos/DOSBOX.CONF").then((r) => r.text()));
     check(conf === fs.readFileSync(path.join(ROOT, "dosbox.conf"), "utf8"), "the page's DOSBOX.CONF is dosbox.conf");
 
@@ -176,40 +296,22 @@ test("web", async () => {
     // The first frame: the emulator's screen, then what the canvas shows.
     const first = await settledScreen(page, ignored);
     compareGolden(check, "demo_start", first, ignored);
-    const shown = await page.evaluate(async () => {
-      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-      const c = document.getElementById("screen");
-      const d = c.getContext("2d").getImageData(0, 0, c.width, c.height);
-      let s = ""; const b = d.data;
-      for (let i = 0; i < b.length; i += 0x8000) s += String.fromCharCode.apply(null, b.subarray(i, i + 0x8000));
-      return { width: d.width, height: d.height, data: btoa(s) };
-    });
-    const canvas = { width: shown.width, height: shown.height, data: new Uint8Array(Buffer.from(shown.data, "base64")) };
+    const canvas = await canvasImage(page);
     const canvasDiff = canvas.width === first.width && canvas.height === first.height
       ? diffImage(first, canvas, undefined, ignored).pixels : "all";
     check(canvasDiff === 0, `the canvas shows the emulator's frame, face box aside: ${canvasDiff} pixels differ`);
 
-    // UP held in the canvas for 1.5 s: the view moves.
-    await page.keyboard.down("ArrowUp");
-    await sleep(1500);
-    await page.keyboard.up("ArrowUp");
-    await sleep(500);
+    // UP held in the canvas until the view has moved by a sixth of a cell's
+    // frames: the view moves.
+    await hold(page, "ArrowUp", 15);
     const walked = await emulatorScreen(page);
     const moved = walked.width === first.width && walked.height === first.height
       ? diffImage(first, walked, undefined, ignored).pixels : 0;
     check(moved > 640 * 400 / 20, `holding UP changes the view: ${moved} pixels of ${walked.width}x${walked.height} differ (> 5 %)`);
-    await page.screenshot({ path: path.join(outDir, "page.png"), fullPage: true });
 
-    // ESC: the report on the page.
-    await page.keyboard.down("Escape");
-    await sleep(150);
-    await page.keyboard.up("Escape");
-    s = await waitState(page, ["quit"], 20000).catch((e) => ({ state: `still running (${e.message})` }));
-    check(s.state === "quit", `ESC ends the program (state ${s.state})`);
-    const reportText = (await page.$eval("#report", (e) => e.textContent)).split("\n");
-    const report = reportText.slice(Math.max(0, reportText.indexOf("Raycasting Performance")));   // after the title line
-    await page.screenshot({ path: path.join(outDir, "page-report.png"), fullPage: true });
-    console.log(report.map((l) => `  | ${l}`).join("\n"));
+    // ESC: the report, once, in the screen's place (the screen shows the DOS
+    // prompt and the same lines: it is hidden).
+    const report = await quit(page, "page-report.png");
     checkReport(report);
     const pos = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(report.find((l) => l.startsWith("Position:")) ?? "");
     check(pos !== null, `report has a Position line`);
@@ -219,25 +321,69 @@ test("web", async () => {
       const ahead = (x - start.x) * Math.cos(rad) + (y - start.y) * Math.sin(rad);
       check(ahead > 0 && deg === start.deg, `Position ${x} ${y} ${deg} is ahead of ${start.x} ${start.y} facing ${start.deg} (by ${ahead.toFixed(1)})`);
     }
+    const shown = await page.evaluate(() => ({
+      stage: getComputedStyle(document.getElementById("stage")).display,
+      count: document.body.innerText.split("Raycasting Performance").length - 1,
+    }));
+    check(shown.stage === "none" && shown.count === 1, `the report appears once (${shown.count} times; the screen's display ${shown.stage})`);
+
+    // The first picture's time, with the program's start-up from its report.
+    const startup = /^Start-up: (\d+\.\d\d) s$/.exec(report.find((l) => l.startsWith("Start-up:")) ?? "");
+    check(startup !== null, "report has a Start-up line");
+    const t = pageTime(sampling.samples, fp.origin, fp.marks, startup ? +startup[1] : 0);
+    const steps = Object.entries(fp.marks).filter(([k, v]) => v !== null && k !== "ended").map(([k, v]) => `${k} ${fmt(v)}`).join(", ");
+    console.log(`first picture: wall ${fmt(fp.marks["first-picture"])} from navigation (${steps}); page time ${fmt(t.page)} ` +
+      `(wasm compiled at ${fmt(t.compiled)}, program started at ${fmt(t.started)} of which DOS's boot ${fmt(t.booted)}, start-up ${startup?.[1]} s emulated); ` +
+      `load average ${os.loadavg().map((l) => l.toFixed(1)).join(" ")}`);
+    check(!t.error && t.page <= FIRST_PICTURE_MS, `first picture within ${fmt(FIRST_PICTURE_MS)} of page time: ${t.error ?? fmt(t.page)} (wall ${fmt(t.wall)})`);
     await page.close();
 
-    // The chooser: FIG1.SCN through the form, as a person picks it.
+    // RIGHT held from the first picture to ESC, on a fresh start.
     const page2 = await open(browser, server.url, requests);
-    await page2.waitForFunction(() => document.querySelectorAll("#scene option").length > 0, { timeout: 30000 });
-    const fig = pov("fig1_start");
-    await page2.select("#scene", fig.scene);
-    await Promise.all([page2.waitForNavigation({ timeout: 30000 }), page2.click("#choose button")]);
-    s = await waitState(page2, ["running"], 90000);
-    const command = await page2.evaluate(() => window.raycastr.command);
-    check(s.state === "running" && command.includes(`DATA\\${fig.scene}`), `chooser runs ${command} (state ${s.state})`);
-    if (s.state === "running") compareGolden(check, "fig1_start", await settledScreen(page2, ignored), ignored);
+    const fp2 = await firstPicture(page2);
+    check(fp2.state === "running", `second start paints (state ${fp2.state}${fp2.error ? ": " + fp2.error : ""})`);
+    if (fp2.state !== "running") return;
+    console.log(`first picture again (files cached): wall ${fmt(fp2.marks["first-picture"])}`);
+    await page2.keyboard.down("ArrowRight");
+    await waitFor(page2, "90 program frames on the canvas while turning", () => window.raycastr.painted.length >= 90, 120000);
+    const readout = await page2.$eval("#rate", (e) => e.textContent);
+    await page2.screenshot({ path: path.join(outDir, "page.png"), fullPage: true });
+    const painted = await page2.evaluate(() => window.raycastr.painted.length);
+    const turned = await quit(page2, "page-turned.png", "ArrowRight");
+    checkReport(turned);
+    checkTurning(check, turned, await page2.evaluate(() => window.raycastr.painted), readout, painted);
     await page2.close();
 
-    // Switches go into a DOS command line: a redirection is refused, not run.
-    const page3 = await open(browser, `${server.url}?scene=DEMO.SCN&args=${encodeURIComponent("/C >NUL")}`, requests);
-    s = await waitState(page3, ["running"], 30000).catch(() => ({ state: "no answer" }));
-    check(s.state === "error" && /may not contain/.test(s.error), `switches "/C >NUL" refused (${s.state}: ${s.error})`);
+    // /?: the program's list on the page.
+    const page3 = await open(browser, `${server.url}?scene=DEMO.SCN&args=${encodeURIComponent("/?")}`, requests);
+    await waitFor(page3, "the end of RAYCASTR /?", () => ["quit", "error"].includes(window.raycastr.state), 120000);
+    const q = await page3.evaluate(() => ({ state: window.raycastr.state, error: window.raycastr.error,
+      text: document.getElementById("report").textContent, stage: getComputedStyle(document.getElementById("stage")).display }));
+    const want = helpText();
+    const got = q.text.split("\n");
+    check(q.state === "quit" && JSON.stringify(got) === JSON.stringify(want) && q.stage === "none",
+      `/? shows the program's list in the screen's place (${q.state}${q.error ? ": " + q.error : ""}): ${JSON.stringify(got.slice(0, 2))}... ` +
+      `${got.length} lines, ${want.length} in HELP_TEXT`);
     await page3.close();
+
+    // The chooser: FIG1.SCN through the form, as a person picks it.
+    const page4 = await open(browser, server.url, requests);
+    await waitFor(page4, "the chooser's options", () => document.querySelectorAll("#scene option").length > 0, 30000);
+    const fig = pov("fig1_start");
+    await page4.select("#scene", fig.scene);
+    await Promise.all([page4.waitForNavigation({ timeout: 30000 }), page4.click("#choose button")]);
+    const fp4 = await firstPicture(page4);
+    const command = await page4.evaluate(() => window.raycastr.command);
+    check(fp4.state === "running" && command.includes(`DATA\\${fig.scene}`), `chooser runs ${command} (state ${fp4.state})`);
+    if (fp4.state === "running") compareGolden(check, "fig1_start", await settledScreen(page4, ignored), ignored);
+    await page4.close();
+
+    // Switches go into a DOS command line: a redirection is refused, not run.
+    const page5 = await open(browser, `${server.url}?scene=DEMO.SCN&args=${encodeURIComponent("/C >NUL")}`, requests);
+    await waitFor(page5, "the page's refusal", () => window.raycastr.state !== "loading", 30000).catch(() => {});
+    const r5 = await page5.evaluate(() => ({ state: window.raycastr.state, error: window.raycastr.error }));
+    check(r5.state === "error" && /may not contain >/.test(r5.error), `switches "/C >NUL" refused (${r5.state}: ${r5.error})`);
+    await page5.close();
 
     const foreign = requests.filter((u) => !u.startsWith(server.url) && !/^(data|blob):/.test(u));
     check(requests.length > 0 && foreign.length === 0, `all ${requests.length} requests go to ${server.url}${foreign.length ? ": not " + foreign.join(" ") : ""}`);
@@ -248,3 +394,62 @@ test("web", async () => {
     fs.rmSync(profile, { recursive: true, force: true });
   }
 });
+
+// The canvas while turning.  The program turns once per timer tick (18.2 a
+// second, src/game/move.cpp) and draws as fast as it can: above 18.2 f/s
+// some of its frames repeat the one before, and DOSBox-X hands the page only
+// frames that changed.  So the pictures it drew that differ are
+// min(Frames, Ticks) of the report (less a tick or two before RIGHT was
+// down), and 90 % of them must reach the canvas.  The rates are per
+// emulated second (Ticks / 18.2065): the emulator falls behind the wall
+// clock when the machine is busy, the program's f/s does not.
+function checkTurning(check, report, painted, readout, atReadout) {
+  const r = parseReport(report);
+  if (!r) return;
+  const seconds = r.ticks / TICKS_PER_SECOND;
+  const distinct = Math.min(r.frames, r.ticks);
+  const wall = (painted.at(-1) - painted[0]) / 1000;
+  console.log(`turning: ${painted.length} frames painted in ${wall.toFixed(2)} s wall (${(painted.length / wall).toFixed(2)} f/s), ` +
+    `${(painted.length / seconds).toFixed(2)} per emulated second; the report: ${r.frames} frames (${r.fps} f/s), ${r.ticks} ticks, ` +
+    `so ${distinct} changed pictures; readout "${readout}" after ${atReadout} frames`);
+  check(painted.length >= 0.9 * distinct, `the canvas got ${painted.length} frames of the ${distinct} changed pictures (>= 90 %)`);
+  const shown = /^(\d+) f\/s on the canvas$/.exec(readout);
+  check(shown && +shown[1] > 0, `the live readout shows frames per second on the canvas ("${readout}")`);
+}
+
+// ESC (with `held` let go after it): waits for the end, saves the page as
+// OUT_DIR/png; the report's lines from the page.
+async function quit(page, png, held) {
+  await page.keyboard.down("Escape");
+  if (held) await page.keyboard.up(held);
+  await waitFor(page, "the program's end after ESC", () => window.raycastr.state !== "running", 60000);
+  await page.keyboard.up("Escape");
+  const state = await page.evaluate(() => window.raycastr.state);
+  assert.ok(state === "quit", `ESC ends the program (state ${state})`);
+  const text = (await page.$eval("#report", (e) => e.textContent)).split("\n");
+  const report = text.slice(Math.max(0, text.indexOf("Raycasting Performance")));   // after the title line
+  await page.screenshot({ path: path.join(outDir, png), fullPage: true });
+  console.log(report.map((l) => `  | ${l}`).join("\n"));
+  return report;
+}
+
+// UP or another key held until n more frames have reached the canvas.
+async function hold(page, key, n) {
+  const from = await page.evaluate(() => window.raycastr.painted.length);
+  await page.keyboard.down(key);
+  await waitFor(page, `${n} frames on the canvas with ${key} held`, (k) => window.raycastr.painted.length >= k, 60000, from + n)
+    .finally(() => page.keyboard.up(key));
+  await sleep(300);
+}
+
+async function canvasImage(page) {
+  const shown = await page.evaluate(async () => {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const c = document.getElementById("screen");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height);
+    let s = ""; const b = d.data;
+    for (let i = 0; i < b.length; i += 0x8000) s += String.fromCharCode.apply(null, b.subarray(i, i + 0x8000));
+    return { width: d.width, height: d.height, data: btoa(s) };
+  });
+  return { width: shown.width, height: shown.height, data: new Uint8Array(Buffer.from(shown.data, "base64")) };
+}
