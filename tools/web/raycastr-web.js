@@ -186,14 +186,18 @@
   }
 
   // The overlay on the canvas says what is being waited for until the
-  // program's first picture replaces it.
+  // program's first picture replaces it.  Four times a second, and the page
+  // is touched only when the text changes: a repaint on every animation
+  // frame would take CPU from the emulator's start.
   function showProgress() {
     if (api.state !== "loading") return;
     let text = progress.step;
     if (progress.step === "Fetching the emulator" && progress.wasmTotal)
       text += ` (${(progress.wasmBytes / 1e6).toFixed(1)} of ${(progress.wasmTotal / 1e6).toFixed(1)} MB)`;
-    overlay.textContent = text + "\u2026";
-    requestAnimationFrame(showProgress);
+    show(overlay, text + "\u2026");
+  }
+  function show(element, text) {
+    if (element.textContent !== text) element.textContent = text;
   }
 
   // Frames: each update the emulator sends is painted at once (a frame is
@@ -219,7 +223,7 @@
     const now = performance.now();
     let n = 0;
     for (let i = api.painted.length - 1; i >= 0 && api.painted[i] > now - 1000; i--) n++;
-    rate.textContent = api.state === "running" ? `${n} f/s on the canvas` : "";
+    show(rate, api.state === "running" ? `${n} f/s on the canvas` : "");
   }
 
   function onFrameSize(w, h) {
@@ -249,7 +253,7 @@
       progress.step = "RAYCASTR is loading its scene";
     }
     const r = reportOf(cleanText(raw));
-    reportBox.textContent = r.lines.join("\n");
+    show(reportBox, r.lines.join("\n"));
     if (r.ended && (api.state === "loading" || api.state === "running")) {
       mark("ended");
       api.state = "quit";
@@ -309,7 +313,7 @@
     ctx = canvas.getContext("2d");
     listen();
     showProgress();
-    setInterval(showRate, 250);
+    setInterval(() => { showProgress(); showRate(); }, 250);
     start().catch((e) => fail(e.message));
   });
 })();
