@@ -168,18 +168,20 @@ function sampler(profile) {
 }
 
 // Page time to the first picture: its mark less the time the host's other
-// processes took from the browser.  Per SAMPLE_MS interval the page's time
-// is the interval less the longest run-queue wait of any of the browser's
-// threads in it, but never less than the longest CPU time any one thread
-// had in it (the page's work cannot be quicker than its busiest thread):
-// on an idle machine that is the wall-clock interval, on a busy one the
-// work the page did.  A starved emulator never sleeps, so its share could
+// processes took from the browser.  Per SAMPLE_MS interval (longer when the
+// machine is busy: the sampler waits for a CPU too) the page's time is the
+// interval less the run-queue waits of the browser's threads in it, but
+// never less than the longest CPU time any one thread had in it (the page's
+// work cannot be quicker than its busiest thread): on an idle machine that
+// is the wall-clock interval, on a busy one the work the page did.  A starved emulator never sleeps, so its share could
 // come out below the emulated time it takes on an idle machine: the
 // program's own start-up (the report's Start-up line, emulated seconds) is
 // the floor of the time from raycastr:program-started.
 function pageTime(samples, origin, marks, startup) {
   if (!samples.at(-1).threads.some((t) => t.comm === "DedicatedWorker")) return { error: "no DedicatedWorker thread in the browser" };
-  const most = (a, b, key) => Math.max(0, ...b.threads.map((t) => t[key] - (a.threads.find((x) => x.tid === t.tid)?.[key] ?? 0)));
+  const deltas = (a, b, key) => b.threads.map((t) => t[key] - (a.threads.find((x) => x.tid === t.tid)?.[key] ?? 0));
+  const most = (a, b, key) => Math.max(0, ...deltas(a, b, key));
+  const all = (a, b, key) => deltas(a, b, key).reduce((x, y) => x + y, 0);
   // Page time at `ms` from navigation.
   const at = (ms) => {
     let page = 0;
@@ -187,7 +189,7 @@ function pageTime(samples, origin, marks, startup) {
       if (samples[i].at <= origin) continue;
       const [a, b] = [samples[i - 1], samples[i]];
       const span = b.at - Math.max(a.at, origin);
-      page += Math.min(span, Math.max(most(a, b, "run"), span - most(a, b, "wait")));
+      page += Math.min(span, Math.max(most(a, b, "run"), span - all(a, b, "wait")));
     }
     return page;
   };
