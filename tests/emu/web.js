@@ -219,9 +219,12 @@ function sceneOf(file) {
 function helpText() {
   const src = fs.readFileSync(path.join(ROOT, "src/game/options.cpp"), "utf8");
   const version = /#define RAYCASTR_VERSION "([^"]*)"/.exec(fs.readFileSync(path.join(ROOT, "src/game/options.h"), "utf8"))[1];
-  const decl = /HELP_TEXT\[\] =([\s\S]*?);/.exec(src)[1].replace(/RAYCASTR_VERSION/g, `"${version}"`);
-  const text = [...decl.matchAll(/"((?:[^"\\]|\\.)*)"/g)].map((m) => m[1]).join("")
-    .replace(/\\n/g, "\n").replace(/\\\\/g, "\\").replace(/\\"/g, '"');
+  // The literals and macros after `HELP_TEXT[] =`, up to the first other token.
+  const token = /\s*(?:"((?:[^"\\]|\\.)*)"|(RAYCASTR_VERSION))/y;
+  token.lastIndex = src.indexOf("HELP_TEXT[] =") + "HELP_TEXT[] =".length;
+  let text = "";
+  for (let m; (m = token.exec(src));) text += m[2] ? version : m[1];
+  text = text.replace(/\\n/g, "\n").replace(/\\\\/g, "\\").replace(/\\"/g, '"');
   return text.replace(/\n$/, "").split("\n");
 }
 

@@ -83,7 +83,7 @@
   const KEYS = {
     Escape: 256, Enter: 257, NumpadEnter: 335, Tab: 258, Backspace: 259, Insert: 260, Delete: 261,
     ArrowRight: 262, ArrowLeft: 263, ArrowDown: 264, ArrowUp: 265, PageUp: 266, PageDown: 267,
-    Home: 268, End: 269, Space: 32, Quote: 39, Comma: 44, Minus: 45, Period: 46, Slash: 47,
+    Home: 268, End: 269, Pause: 284, Space: 32, Quote: 39, Comma: 44, Minus: 45, Period: 46, Slash: 47,
     Semicolon: 59, Equal: 61, BracketLeft: 91, Backslash: 92, BracketRight: 93, Backquote: 96,
     NumpadSubtract: 333, NumpadAdd: 334, NumpadMultiply: 332, NumpadDivide: 331,
     ShiftLeft: 340, ControlLeft: 341, AltLeft: 342, ShiftRight: 344, ControlRight: 345, AltRight: 346,
