@@ -30,7 +30,7 @@ target_link_libraries(scene_tests rc_core GTest::gtest_main)
 target_include_directories(scene_tests PRIVATE ${CMAKE_SOURCE_DIR}/tools/accuracy)
 target_compile_definitions(scene_tests PRIVATE RC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(scene_tests)
-set(UBSAN_SOURCES ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp src/host/fast_routines.cpp)
+set(UBSAN_SOURCES ${CORE_SOURCES} ${FLOAT_SOURCES} src/host/platform.cpp)
 list(TRANSFORM UBSAN_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/)
 add_executable(variant_tests_ubsan unit/test_variants.cpp ${UBSAN_SOURCES})
 target_include_directories(variant_tests_ubsan PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tools/accuracy)
@@ -73,6 +73,9 @@ endif()
 # every one caught.
 add_test(NAME asm_style COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/asm_style.sh)
 add_test(NAME asm_style_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/asm_style.sh --selftest)
+# The layers of docs/design.md: no include upward, sideways or in a cycle.
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh)
+add_test(NAME layers_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh --selftest)
 
 # ---- fuzzing (tests/fuzz): libFuzzer targets for the scene parser and the PCX
 # decoder, built by clang++ from the same core sources with ASan and UBSan.

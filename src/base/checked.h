@@ -5,13 +5,13 @@
 // counted in range_violations (the tests require it to stay 0), so the
 // hard-case tests prove that no intermediate needs more than 32 bits.
 #pragma once
-#include "base/types.h"
+#include "types.h"
 
 #if defined(RC_DOS)
 inline i32 fits32(i64 v) { return (i32)v; }
 inline u32 fitsu32(u64 v) { return (u32)v; }
 #else
-extern u32 range_violations; // src/variants.cpp
+inline u32 range_violations = 0; // one counter for every file (C++17 inline)
 inline i32 fits32(i64 v)
 {
     if (v < -(i64)0x80000000ll || v > (i64)0x7FFFFFFF) ++range_violations;
