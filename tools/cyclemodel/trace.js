@@ -20,13 +20,16 @@ const readline = require("readline");
 const { execFileSync, spawnSync } = require("child_process");
 const { driveFiles } = require("../harness/lib/files");
 const { Aggregator, parseLine } = require("./aggregate");
+const { onInterrupt } = require("../harness/lib/cli");
+const { dosboxConf } = require("../harness/lib/dosboxconf");
 
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const LOGL = "LOGL FFFFFFF";   // the debugger's log of the next 268,435,455 instructions
-const LIVE = new Set();   // tmux sockets of traces still running, for killAll
+const LIVE = new Map();   // tmux socket -> { fifo, pid } of each trace still running, for killAll
 
-// Ends every trace this process started (its own tmux servers only).
-function killAll() { for (const s of LIVE) spawnSync("tmux", ["-L", s, "kill-server"]); }
+// Ends every trace this process started (its own tmux servers only); also
+// on SIGINT/SIGTERM (cli.js), since a tmux server outlives its client.
+function killAll() { for (const [sock, t] of LIVE) end(sock, t); }
 
 function haveDosboxDebug() {
   return spawnSync("sh", ["-c", "command -v dosbox-debug && command -v tmux"]).status === 0;
@@ -41,20 +44,24 @@ function haveDosboxDebug() {
 async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, every = 1, timeoutMs = 1800000, onProgress }) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "cyclemodel-"));
   const sock = `cyclemodel-${process.pid}-${path.basename(dir)}`;
-  const tmux = (...a) => execFileSync("tmux", ["-L", sock, ...a], { encoding: "utf8" });
-  LIVE.add(sock);
+  // A tmux client never waits long: a signal (cli.js) is handled only
+  // between calls.
+  const tmux = (...a) => execFileSync("tmux", ["-L", sock, ...a], { encoding: "utf8", timeout: 30000 });
+  const live = { fifo: path.join(dir, "LOGCPU.TXT"), pid: 0 };
+  LIVE.set(sock, live);
+  const forget = onInterrupt(() => end(sock, live));
   try {
     for (const f of driveFiles(exe, data)) {
       fs.mkdirSync(path.dirname(path.join(dir, f.path)), { recursive: true });
       fs.writeFileSync(path.join(dir, f.path), f.contents);
     }
     const program = path.basename(exe).toUpperCase();
-    fs.writeFileSync(path.join(dir, "dbg.conf"),
-      "[cpu]\ncore=normal\ncputype=386\ncycles=fixed 3000\n[mixer]\nnosound=true\n[speaker]\npcspeaker=false\n" +
-      `[autoexec]\nmount c "${dir}"\nc:\ndebug ${program} ${args}\n`);
+    fs.writeFileSync(path.join(dir, "dbg.conf"), dosboxConf({ cputype: "386", cycles: "fixed 3000", quiet: true,
+      autoexec: [`mount c "${dir}"`, "c:", `debug ${program} ${args}`] }));
     execFileSync("mkfifo", [path.join(dir, "LOGCPU.TXT")]);
     tmux("new-session", "-d", "-x", "200", "-y", "50", "-s", "t",
       `cd '${dir}' && SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy exec dosbox-debug -conf dbg.conf`);
+    live.pid = Number(tmux("display-message", "-p", "#{pid}"));
     // Stopped at the entry: the register overview shows the program's CS.
     let screen = "", progCS = null;
     for (const t0 = Date.now(); Date.now() - t0 < 30000; await sleep(200)) {
@@ -89,10 +96,24 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, every =
     await reading;
     return agg;
   } finally {
-    spawnSync("tmux", ["-L", sock, "kill-server"]);
+    end(sock, live);
     LIVE.delete(sock);
+    forget();
     fs.rmSync(dir, { recursive: true, force: true });
   }
+}
+
+// Ends a trace: its tmux server (and with it the dosbox-debug in its pane;
+// by pid, so no tmux client waits on a busy server), then the pipe's pending
+// open, if DOSBox never opened it for writing: a reader's open() blocks in a
+// worker thread until a writer comes, and the process could not exit while
+// it waits.
+function end(sock, { fifo, pid }) {
+  if (pid) try { process.kill(pid, "SIGTERM"); } catch { /* already gone */ }
+  else spawnSync("tmux", ["-L", sock, "kill-server"], { timeout: 10000 });
+  try {
+    fs.closeSync(fs.openSync(fifo, fs.constants.O_WRONLY | fs.constants.O_NONBLOCK));
+  } catch { /* no reader waiting (ENXIO), or no pipe yet */ }
 }
 
 // Runs to the next stop at the breakpoint and waits for it: the cycle
