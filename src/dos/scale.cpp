@@ -70,24 +70,55 @@ struct Shape {
 // made a store 10.5 clocks, 9 without).  A plain scaler's row r is
 //     64 8A 44 tt        mov al,[fs:si+tt]         only when tt changes
 //     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
-// A lit one's ds:bx is the colormap row:
+// except that an even texel tt whose next one is tt + 1 loads both at once
+// (the pair is one aligned word: one bus cycle on the SX's 16-bit bus) and
+// tt + 1's rows store AH:
+//     64 8B 44 tt        mov ax,[fs:si+tt]
+//     88 A5 dd dd        mov [di+(top+r)*VIEW_W],ah
+// A lit one's ds:bx is the colormap row, looked up once per texel load
+// (XLATB translates AL alone, so the lit set loads a texel at a time):
 //     64 8A 44 tt D7     mov al,[fs:si+tt] / xlatb  only when tt changes
 //     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
-// so the colormap is looked up once per texel load, not per pixel.  With
-// the colormap in DGROUP (effects.h: 320x160) the look-up is 36 D7, ss xlatb.
+// With the colormap in DGROUP (effects.h: 320x160) the look-up is 36 D7,
+// ss xlatb.
 constexpr u16 load_bytes(bool lit) { return lit ? 5 + LIGHT_IN_DGROUP : 4; }
 constexpr u16 store_bytes(bool) { return 4; }
 
+// Row r's texel.
+i32 texel(const Shape &s, i32 r) { return (s.offset + r * s.step) >> 16; }
+
+// Texel t (row r's, the first row of t) is loaded with t + 1 as one word:
+// t is even and the next texel drawn is t + 1.  Under a texel a row the
+// texels rise one at a time; from one a row on the next row has the next.
+bool pairs(const Shape &s, i32 r, i32 t, bool lit)
+{
+    if (lit || (t & 1)) return false;
+    if (s.step < 0x10000) return t + 1 <= texel(s, s.rows - 1);
+    return r + 1 < s.rows && texel(s, r + 1) == t + 1;
+}
+
+// The loads emit makes: one for each texel drawn, less the pairs.
+i32 loads(const Shape &s, bool lit)
+{
+    if (!s.rows) return 0;
+    i32 a = texel(s, 0), b = texel(s, s.rows - 1);
+    if (s.step < 0x10000) { // every texel a..b, a word for each even t < b
+        i32 n = b - a + 1;
+        return lit || b == a ? n : n - ((b - 1) / 2 - (a + 1) / 2 + 1);
+    }
+    if (lit || s.step >= 0x20000) return s.rows; // a new texel every row, never the next one
+    i32 n = s.rows;
+    for (i32 r = 0; r + 1 < s.rows; ++r)
+        if (pairs(s, r, texel(s, r), lit)) --n, ++r; // row r + 1 stores AH
+    return n;
+}
+
 // The bytes emit(height, lit) makes, counted without making them: a store a
-// row, a load for each texel (a step of a texel or more loads one every
-// row; under a texel the texels rise one at a time, so every one from the
-// first row's to the last row's is loaded once), 1 for the RETF.
+// row, the loads, 1 for the RETF.
 u16 size_of(i32 height, bool lit)
 {
     Shape s(height);
-    if (!s.rows) return 1;
-    i32 texels = s.step >= 0x10000 ? s.rows : ((s.offset + (s.rows - 1) * s.step) >> 16) - (s.offset >> 16) + 1;
-    return (u16)(1 + store_bytes(lit) * s.rows + load_bytes(lit) * texels);
+    return (u16)(1 + store_bytes(lit) * s.rows + load_bytes(lit) * loads(s, lit));
 }
 
 // Writes height's scaler at `out` in the segment FS is bound to; returns
@@ -97,18 +128,20 @@ u16 emit(i32 height, bool lit, u8 AUX *out)
 {
     Shape s(height);
     u8 AUX *o = out;
-    u16 last = 0xFFFF, d = (u16)(s.top * VIEW_W);
-    fix16_16 offset = s.offset;
-    for (i32 r = 0; r < s.rows; ++r, offset += s.step, d = (u16)(d + VIEW_W)) {
-        u16 t = (u16)(offset >> 16);
-        if (t != last) {
-            *(u32 AUX *)o = 0x00448A64u | (u32)t << 24; // mov al,[fs:si+t]
-            if (lit && LIGHT_IN_DGROUP) o[4] = 0x36;    // ss
-            if (lit) o[load_bytes(lit) - 1] = 0xD7;     // xlatb
+    i32 in_al = -1, in_ah = -1; // the texels AL and AH hold
+    u16 d = (u16)(s.top * VIEW_W);
+    for (i32 r = 0; r < s.rows; ++r, d = (u16)(d + VIEW_W)) {
+        i32 t = texel(s, r);
+        if (t != in_al && t != in_ah) {
+            bool word = pairs(s, r, t, lit);
+            *(u32 AUX *)o = (word ? 0x00448B64u : 0x00448A64u) | (u32)t << 24; // mov ax/al,[fs:si+t]
+            if (lit && LIGHT_IN_DGROUP) o[4] = 0x36;                            // ss
+            if (lit) o[load_bytes(lit) - 1] = 0xD7;                             // xlatb
             o += load_bytes(lit);
-            last = t;
+            in_al = t;
+            in_ah = word ? t + 1 : -1;
         }
-        *(u32 AUX *)o = 0x00008588u | (u32)d << 16; // mov [di+d],al
+        *(u32 AUX *)o = (t == in_ah ? 0x0000A588u : 0x00008588u) | (u32)d << 16; // mov [di+d],ah/al
         o += store_bytes(lit);
     }
     *o++ = 0xCB; // retf
