@@ -32,6 +32,8 @@ asm_clipped     dw MAX_HEIGHT-VIEW_H dup (?) ; u16 asm_clipped[rows-VIEW_H-1]: o
 clipped_far     dw ?                    ; far pointer being called: offset (asm_clipped[...])
 asm_clipped_seg dw ?                    ;   and segment (u16 asm_clipped_seg: the clipped scalers')
 slices_end      dw ?                    ; &v->slice[VIEW_W]
+walls_sp        dw ?                    ; the C++ stack while asm_draw_walls runs on
+walls_ss        dw ?                    ;   its own: SP, then SS (LSS reads them so)
 fill_colours    dw ?                    ; the fill's ceiling (low byte) and floor colours
 fill_end        dw ?                    ; screen + VIEW_W: screen + i = fill_end - (VIEW_W - i)
 IFNDEF RC_NO_EFFECTS
@@ -51,78 +53,88 @@ ENDIF
 ; draw_walls (src/render/draw.cpp): every column's slice.  asm_scalers[rows]
 ; is the far address of the compiled scaler for a slice of that height (see
 ; src/dos/scale.cpp, which generates them into DOS-allocated code
-; segments): with fs:si = the texture column and ds:di = screen + i it
+; segments): with ds:si = the texture column and ss:bp = screen + i it
 ; stores the slice's rows, clipped and centred, texel (offset + r * step)
 ; >> 16 loaded only when it changes -- about one instruction a pixel --
-; and returns with RETF; it changes al only.  Slices taller than the view
-; (close walls) go through `clip_slice`: their own compiled scaler from the
-; one 64 KB segment of clipped scalers, or `clipped` for a height that did
-; not fit there.  The scalers store through DS = FRAME (no segment override
-; a pixel), so the loop reaches its own data through SS (= DGROUP): BP is
-; the slice pointer.
+; and returns with RETF; it changes ax only.  Slices taller than the view
+; (close walls) get their own compiled scaler from the one 64 KB segment of
+; clipped scalers, or `clipped` for a height that did not fit there.  So
+; that neither the stores nor the loads need a segment override (on a
+; 386SX every instruction byte is bus time), the loop runs with SS = FRAME
+; on the stack at WALLS_STACK (present.h) and DS = AUX, the textures; it
+; reaches its own data (the View, the tables) through ES = DGROUP.
 PROC    asm_draw_walls v:word, height:word, textures:word, screen:word
-        USES    ebp, ebx, esi, edi, ds
-        mov     bp,[v]                  ; bp = &v->slice[0]
+        USES    ebp, ebx, esi, edi, ds, es
+        mov     di,[v]                  ; di = &v->slice[0]
         mov     cx,[height]             ; cx = height (the table)
         mov     dx,[textures]           ; dx = textures - TEXTURE_BYTES (style 1 at 0)
         sub     dx,TEXTURE_BYTES
-        mov     di,[screen]             ; di = screen + i, i = 0
-        lea     ax,[bp+View_size]       ; slices_end = &v->slice[VIEW_W]
+        mov     bp,[screen]             ; bp = screen + i, i = 0
+        lea     ax,[di+View_size]       ; slices_end = &v->slice[VIEW_W]
         mov     [slices_end],ax
-        mov     ax,gs                   ; ds = FRAME (the scalers' stores)
+        mov     ax,ds                   ; es = DGROUP (the loop's own data)
+        mov     es,ax
+        mov     [walls_sp],sp           ; the C++ stack, back at the end
+        mov     [walls_ss],ss
+        mov     ax,gs                   ; ss:sp = FRAME:WALLS_STACK (MOV SS holds
+        mov     ss,ax                   ;   interrupts off until after the MOV SP)
+        mov     sp,WALLS_STACK
+        mov     ax,fs                   ; ds = AUX (the scalers' texel loads)
         mov     ds,ax
 ; register map of the column loop:
-;   ss:bp = &v->slice[i]    ds = gs = FRAME    cx = height    dx = textures - 4096
-;   ds:di = screen + i    fs:si = texture column    bx = rows * 4
-@@col:  mov     bx,[bp+Slice.distance]  ; bx = &height[s.distance]
+;   es:di = &v->slice[i]    ss = gs = FRAME    ds = fs = AUX    cx = height
+;   dx = textures - 4096    ss:bp = screen + i    ds:si = texture column
+;   bx = rows * 4
+@@col:  mov     bx,[es:di+Slice.distance] ; bx = &height[s.distance]
         add     bx,bx
         add     bx,cx
-        mov     bx,[ss:bx]              ; bx = rows = height[s.distance]
+        mov     bx,[es:bx]              ; bx = rows = height[s.distance]
         shl     bx,2                    ; bx = rows * 4 (index into scalers)
-        mov     ah,[bp+Slice.style]     ; ah = s.style
+        mov     ah,[es:di+Slice.style]  ; ah = s.style
         test    ah,ah                   ; !s.style: nothing hit, drawn as void
         jz      short @@void
         shl     ah,4                    ; ax = style * 4096 (al: any, cleared below)
-        movzx   si,[byte bp+Slice.texcol] ; si = s.texcol * 64
+        movzx   si,[byte es:di+Slice.texcol] ; si = s.texcol * 64
         shl     si,6
         mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
         add     si,ax
         add     si,dx
         cmp     bx,VIEW_H*4             ; rows > VIEW_H: clipped
         ja      short @@clip
-        call    far [ss:bx+asm_scalers] ; asm_scalers[rows](): the slice
-@@next: inc     di                      ; ++i
-        add     bp,Slice_size
-        cmp     bp,[ss:slices_end]      ; i < VIEW_W
+        call    far [es:bx+asm_scalers] ; asm_scalers[rows](): the slice
+@@next: inc     bp                      ; ++i
+        add     di,Slice_size
+        cmp     di,[es:slices_end]      ; i < VIEW_W
         jne     @@col
+        lss     sp,[es:walls_sp]        ; the C++ stack (one instruction: SS and SP)
         RET
-@@void: push    bp                      ; void_slice with bp = rows * 4
+@@clip: shr     bx,1                    ; ax = asm_clipped[rows - VIEW_H - 1]
+        mov     ax,[es:bx+asm_clipped-(VIEW_H+1)*2]
+        add     bx,bx                   ; bx = rows * 4 again
+        test    ax,ax                   ; 0: not compiled, `clipped` draws it
+        jz      short @@own
+        mov     [es:clipped_far],ax     ; clipped_far = asm_clipped_seg:ax
+        call    far [es:clipped_far]    ; the clipped scaler: the slice
+        jmp     short @@next
+; `clipped` and void_slice (shared with the lit loops) take bp = rows * 4
+; and di = screen + i, and store through GS
+@@own:  push    bp                      ; clipped: the slice, fs:si = texture column
+        push    di
+        mov     di,bp
         mov     bp,bx
-        call    void_slice              ; nothing hit: the slice is void
+        call    clipped
+        pop     di
         pop     bp
         jmp     short @@next
-
-@@clip: push    bp                      ; clip_slice with bp = rows * 4
+@@void: push    bp                      ; void_slice: nothing hit
+        push    di
+        mov     di,bp
         mov     bp,bx
-        call    clip_slice              ; the slice, clipped to the view
+        call    void_slice
+        pop     di
         pop     bp
         jmp     short @@next
 ENDP    asm_draw_walls
-
-; A slice taller than the view (rows = bp / 4 > VIEW_H): its compiled
-; scaler asm_clipped[rows - VIEW_H - 1] in segment asm_clipped_seg, or if
-; that is 0 (no room for it at this height scale) `clipped`.  fs:si =
-; texture column, di = screen + i, ds = FRAME.  Changes eax only.
-PROC    clip_slice NEAR
-        shr     bp,1                    ; bp = rows * 2
-        mov     ax,[bp+asm_clipped-(VIEW_H+1)*2] ; ax = asm_clipped[rows - VIEW_H - 1] (ss = ds)
-        add     bp,bp                   ; bp = rows * 4 again
-        test    ax,ax                   ; 0: not compiled, `clipped` draws it
-        jz      short clipped           ;   (and returns to our caller)
-        mov     [ss:clipped_far],ax     ; clipped_far = asm_clipped_seg:ax (ss: ds may be FRAME)
-        call    far [ss:clipped_far]    ; the clipped scaler: the slice
-        RET
-ENDP    clip_slice
 
 ; A slice taller than the view (rows = bp / 4 > VIEW_H) whose height has
 ; no compiled scaler, as draw_column + draw_slice draw it: step = (TEX <<

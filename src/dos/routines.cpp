@@ -13,7 +13,7 @@ static_assert(sizeof(Slice) == 8 && __builtin_offsetof(Slice, distance) == 2 && 
                   __builtin_offsetof(Slice, side) == 6,
               "Slice layout");
 static_assert(sizeof(View) == VIEW_W * 8, "View layout");
-static_assert(!GAME_VIEW || (LIGHT_BUFFER == 40050 && LIGHT_BUFFER + TEX <= LIGHT_OFFSET),
+static_assert(!GAME_VIEW || (LIGHT_BUFFER == 40562 && LIGHT_BUFFER + TEX <= LIGHT_OFFSET),
               "asm/draw.asm: LIGHT_BUFFER");
 static_assert(LIGHT_OFFSET % 256 == 0 && LIGHT_SHIFT == 7, "asm_walls_lit_*: the row is (d * 2) >> 8 in BH");
 static_assert(__builtin_offsetof(WallMaps, ywall) == WALLMAP_SIZE, "WallMaps layout");

@@ -7,8 +7,8 @@ namespace {
 // Compiled scalers (after Wolfenstein 3-D): one routine per slice height,
 // generated into two DOS-allocated code segments, both allocated at the
 // first textured frame (before the report measures Memory) and never again.
-// Called far with fs:si = the texture column and ds:di = screen + column,
-// the scaler for height H does draw_column + draw_slice for that height
+// Called far with the texture column at si and screen + column at bp (the
+// plain set; di for the lit one, see below), the scaler for height H does draw_column + draw_slice for that height
 // with everything known in advance: step = scale = (TEX << 16) / H, top =
 // (VIEW_H - H) >> 1 and, if top < 0 (a clipped slice), offset = -top * step,
 // VIEW_H rows from row 0; row r's texel is (offset + r * step) >> 16.  Each
@@ -16,7 +16,7 @@ namespace {
 // and then CB (retf).  The lit set does the same with the colormap look-up
 // after each load.
 //   `segment`: heights 0..VIEW_H, made once, in as few segments as hold
-//     them (one of 52 KB at 240x120, the lit set 57; two for the 320x160
+//     them (one of 41 KB at 240x120, the lit set 57; two for the 320x160
 //     benchmark build),
 //     each allocated to its exact size; asm_scalers[rows] is each one's far
 //     address.
@@ -25,9 +25,9 @@ namespace {
 //     covers more distances than a taller one), made again into the same
 //     bytes whenever the height scale changes; asm_clipped[rows -
 //     VIEW_H - 1] is each one's offset, 0 for a height that did not fit
-//     (asm/draw.asm draws those with `clipped`).  At most 737 bytes a
+//     (asm/draw.asm draws those with `clipped`).  At most 664 bytes a
 //     height: every clipped height fits up to height scale 14000 (10000:
-//     73 heights, 45 KB); at 20000 100 of the 143 do.
+//     73 heights, 42 KB); at 20000 108 of the 143 do.
 // One set of scalers: the plain ones (asm_draw_walls) or the lit ones
 // (asm_walls_lit_*), each in its own segments, built the first time a frame
 // of its kind is drawn: a scene builds the one set its plan uses
@@ -65,37 +65,36 @@ struct Shape {
     }
 };
 
-// Both sets are called with DS = FRAME, so a store needs no segment
-// override (on a 386SX every instruction byte is bus time: the GS prefix
-// made a store 10.5 clocks, 9 without).  A plain scaler's row r is
-//     64 8A 44 tt        mov al,[fs:si+tt]         only when tt changes
-//     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
+// A plain scaler is called with SS = FRAME and DS = AUX (asm_draw_walls
+// runs on a stack in the frame segment), so neither its stores nor its
+// loads need a segment override: on a 386SX every instruction byte is bus
+// time.  Its row r is
+//     8A 44 tt           mov al,[si+tt]            only when tt changes
+//     88 86 dd dd        mov [bp+(top+r)*VIEW_W],al
 // except that an even texel tt whose next one is tt + 1 loads both at once
 // (the pair is one aligned word: one bus cycle on the SX's 16-bit bus) and
 // tt + 1's rows store AH:
-//     64 8B 44 tt        mov ax,[fs:si+tt]
-//     88 A5 dd dd        mov [di+(top+r)*VIEW_W],ah
-// A lit one's ds:bx is the colormap row, looked up once per texel load
-// (XLATB translates AL alone, so the lit set loads a texel at a time):
+//     8B 44 tt           mov ax,[si+tt]
+//     88 A6 dd dd        mov [bp+(top+r)*VIEW_W],ah
+// A lit one is called with DS = FRAME and ds:bx the colormap row, looked up
+// once per texel load (XLATB translates AL alone, so the lit set loads a
+// texel at a time):
 //     64 8A 44 tt D7     mov al,[fs:si+tt] / xlatb  only when tt changes
 //     88 85 dd dd        mov [di+(top+r)*VIEW_W],al
 // With the colormap in DGROUP (effects.h: 320x160) the look-up is 36 D7,
 // ss xlatb.
-constexpr u16 load_bytes(bool lit) { return lit ? 5 + LIGHT_IN_DGROUP : 4; }
+constexpr u16 load_bytes(bool lit) { return lit ? 5 + LIGHT_IN_DGROUP : 3; }
 constexpr u16 store_bytes(bool) { return 4; }
+constexpr u32 LOAD_AL[2] = {0x00448Au, 0x00448A64u}, LOAD_AX = 0x00448Bu;       // [si+t]: t in the next byte
+constexpr u32 STORE_AL[2] = {0x00008688u, 0x00008588u}, STORE_AH = 0x0000A688u; // [bp+d] / [di+d]: d above
 
 // Row r's texel.
 i32 texel(const Shape &s, i32 r) { return (s.offset + r * s.step) >> 16; }
 
-// Texel t (row r's, the first row of t) is loaded with t + 1 as one word:
-// t is even and the next texel drawn is t + 1.  Under a texel a row the
-// texels rise one at a time; from one a row on the next row has the next.
-bool pairs(const Shape &s, i32 r, i32 t, bool lit)
-{
-    if (lit || (t & 1)) return false;
-    if (s.step < 0x10000) return t + 1 <= texel(s, s.rows - 1);
-    return r + 1 < s.rows && texel(s, r + 1) == t + 1;
-}
+// Texel t is loaded with the next texel drawn (-1: none) as one word: t is
+// even and the next is t + 1.  Under a texel a row the texels rise one at a
+// time; from one a row on the next row has the next.
+bool pairs(i32 t, i32 next, bool lit) { return !lit && !(t & 1) && next == t + 1; }
 
 // The loads emit makes: one for each texel drawn, less the pairs.
 i32 loads(const Shape &s, bool lit)
@@ -107,9 +106,16 @@ i32 loads(const Shape &s, bool lit)
         return lit || b == a ? n : n - ((b - 1) / 2 - (a + 1) / 2 + 1);
     }
     if (lit || s.step >= 0x20000) return s.rows; // a new texel every row, never the next one
-    i32 n = s.rows;
-    for (i32 r = 0; r + 1 < s.rows; ++r)
-        if (pairs(s, r, texel(s, r), lit)) --n, ++r; // row r + 1 stores AH
+    i32 n = s.rows, t = a;
+    fix16_16 offset = s.offset;
+    for (i32 r = 0; r + 1 < s.rows; ++r) {
+        i32 next = (offset += s.step) >> 16;
+        if (pairs(t, next, lit)) { // row r + 1 stores AH
+            --n, ++r;
+            offset += s.step;
+        }
+        t = offset >> 16;
+    }
     return n;
 }
 
@@ -124,29 +130,36 @@ u16 size_of(i32 height, bool lit)
 // Writes height's scaler at `out` in the segment FS is bound to; returns
 // its size.  Each instruction goes in as one dword (and a last byte)
 // rather than byte by byte.
-u16 emit(i32 height, bool lit, u8 AUX *out)
+template <bool LIT> u16 emit_set(i32 height, u8 AUX *out)
 {
     Shape s(height);
     u8 AUX *o = out;
-    i32 in_al = -1, in_ah = -1; // the texels AL and AH hold
-    u16 d = (u16)(s.top * VIEW_W);
-    for (i32 r = 0; r < s.rows; ++r, d = (u16)(d + VIEW_W)) {
-        i32 t = texel(s, r);
-        if (t != in_al && t != in_ah) {
-            bool word = pairs(s, r, t, lit);
-            *(u32 AUX *)o = (word ? 0x00448B64u : 0x00448A64u) | (u32)t << 24; // mov ax/al,[fs:si+t]
-            if (lit && LIGHT_IN_DGROUP) o[4] = 0x36;                            // ss
-            if (lit) o[load_bytes(lit) - 1] = 0xD7;                             // xlatb
-            o += load_bytes(lit);
-            in_al = t;
-            in_ah = word ? t + 1 : -1;
+    i32 last = s.rows ? texel(s, s.rows - 1) : 0, now = -1, in_ah = -1; // in_ah: the texel AH holds
+    u32 store = 0, d = (u32)(s.top * VIEW_W) << 16;
+    fix16_16 offset = s.offset;
+    for (i32 r = 0; r < s.rows; ++r, offset += s.step, d += (u32)VIEW_W << 16) {
+        i32 t = offset >> 16;
+        if (t != now) {
+            now = t;
+            store = STORE_AH; // t came with t - 1: mov [bp+d],ah
+            if (t != in_ah) {
+                i32 next = s.step < 0x10000 ? t + 1 : (offset + s.step) >> 16; // the next texel drawn, if any
+                bool word = !LIT && !(t & 1) && next == t + 1 && t < last;
+                *(u32 AUX *)o = (word ? LOAD_AX : LOAD_AL[LIT]) | (u32)t << (LIT ? 24 : 16); // mov ax/al,[si+t] ([fs:si+t] lit)
+                if (LIT && LIGHT_IN_DGROUP) o[4] = 0x36;                                      // ss
+                if (LIT) o[load_bytes(LIT) - 1] = 0xD7;                                       // xlatb
+                o += load_bytes(LIT); // (a plain load's 4th byte: the next store's)
+                in_ah = word ? t + 1 : -1;
+                store = STORE_AL[LIT]; // mov [bp+d],al ([di+d] lit)
+            }
         }
-        *(u32 AUX *)o = (t == in_ah ? 0x0000A588u : 0x00008588u) | (u32)d << 16; // mov [di+d],ah/al
-        o += store_bytes(lit);
+        *(u32 AUX *)o = store | d;
+        o += store_bytes(LIT);
     }
     *o++ = 0xCB; // retf
     return (u16)(o - out);
 }
+u16 emit(i32 height, bool lit, u8 AUX *out) { return lit ? emit_set<true>(height, out) : emit_set<false>(height, out); }
 
 // FS while a scaler is written into its segment: the caller's is put back.
 u16 fs_now()
@@ -159,11 +172,12 @@ u16 fs_now()
 bool build(Set *k)
 {
     u32 size[2] = {0, 0};
+    u16 bytes[VIEW_H + 1];
     int s = 0;
     for (i32 rows = 0; rows <= VIEW_H; ++rows) { // split as they come
-        u32 n = size_of(rows, k->lit);
-        if (size[s] + n > 0x10000 && ++s == 2) return false;
-        size[s] += n;
+        bytes[rows] = size_of(rows, k->lit);
+        if (size[s] + bytes[rows] > 0x10000 && ++s == 2) return false;
+        size[s] += bytes[rows];
     }
     for (int j = 0; j <= s; ++j)
         if (!plat::far_alloc(size[j], &k->segment[j])) { // all or none: the C++ drawer then
@@ -175,7 +189,7 @@ bool build(Set *k)
     s = 0;
     plat::bind_aux(k->segment[0]);
     for (i32 rows = 0; rows <= VIEW_H; ++rows) {
-        if (used + size_of(rows, k->lit) > size[s]) plat::bind_aux(k->segment[++s]), used = 0; // the same split
+        if (used + bytes[rows] > size[s]) plat::bind_aux(k->segment[++s]), used = 0; // the same split
         k->far_table[rows] = (u32)k->segment[s].seg << 16 | used;
         used += emit(rows, k->lit, aux_ptr<u8>(k->segment[s]) + used);
     }

@@ -7,11 +7,16 @@
 #include "render/cast.h"
 
 // The frame segment (FRAME): ScreenBuffer, then the face frames (50x45 each,
-// row-major).
+// row-major), then the plain wall drawer's stack: asm_draw_walls runs with
+// SS = FRAME and DS = the textures, so that its compiled scalers' stores
+// ([bp+d], SS) and texel loads ([si+t], DS) need no segment override; the
+// stack holds the scalers' far returns and any interrupt's frame.
 constexpr u32 SCREEN_BYTES = VIEW_W * VIEW_H;
 constexpr u32 FACE_BYTES = FACE_W * FACE_H;
 constexpr u32 FACE_OFFSET = SCREEN_BYTES;
-constexpr u32 FRAME_SEGMENT_BYTES = FACE_OFFSET + FACE_FRAMES * FACE_BYTES;
+constexpr u32 WALLS_STACK_BYTES = 512;
+constexpr u32 WALLS_STACK = FACE_OFFSET + FACE_FRAMES * FACE_BYTES + WALLS_STACK_BYTES; // its top
+constexpr u32 FRAME_SEGMENT_BYTES = WALLS_STACK;
 // Only for a plan with light (effects.h): the asm lit drawer's one-column
 // buffer and the colormap follow the faces, the colormap on the next 256-byte
 // boundary so that a row's offset is (LIGHT_OFFSET / 256 + row) * 256: the

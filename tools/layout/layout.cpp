@@ -147,6 +147,7 @@ int main(int argc, char **argv)
     constant("LIGHT_OFFSET", (u16)LIGHT_OFFSET, "the colormap's offset in FRAME, a multiple of 256 (lit scenes only)");
     check.replace(check.rfind("static_assert(LIGHT_OFFSET"), 26, "static_assert((u16)LIGHT_OFFSET");
     constant("LIGHT_IN_DGROUP", LIGHT_IN_DGROUP, "1: the colormap is light_dgroup in DGROUP (effects.h)");
+    constant("WALLS_STACK", WALLS_STACK, "the plain wall drawer's stack top in FRAME (present.h)");
     constant("LIGHT_BUFFER", (u16)LIGHT_BUFFER, "offset in FRAME, 16 bits (lit scenes only)");
     constant("LIGHT_LEVELS", LIGHT_LEVELS, "a lit slice's level: min(d >> shift, LIGHT_LEVELS)");
     check.replace(check.rfind("static_assert(LIGHT_BUFFER"), 26, "static_assert((u16)LIGHT_BUFFER");
