@@ -91,10 +91,10 @@ constexpr u32 STORE_AL[2] = {0x00008688u, 0x00008588u}, STORE_AH = 0x0000A688u; 
 // Row r's texel.
 i32 texel(const Shape &s, i32 r) { return (s.offset + r * s.step) >> 16; }
 
-// Texel t is loaded with the next texel drawn (-1: none) as one word: t is
-// even and the next is t + 1.  Under a texel a row the texels rise one at a
-// time; from one a row on the next row has the next.
-bool pairs(i32 t, i32 next, bool lit) { return !lit && !(t & 1) && next == t + 1; }
+// Texel t is loaded with the next texel drawn as one word: t is even, not
+// the slice's last, and the next is t + 1.  Under a texel a row the texels
+// rise one at a time; from one a row on the next row has the next.
+bool pairs(i32 t, i32 next, i32 last, bool lit) { return !lit && !(t & 1) && next == t + 1 && t < last; }
 
 // The loads emit makes: one for each texel drawn, less the pairs.
 i32 loads(const Shape &s, bool lit)
@@ -110,7 +110,7 @@ i32 loads(const Shape &s, bool lit)
     fix16_16 offset = s.offset;
     for (i32 r = 0; r + 1 < s.rows; ++r) {
         i32 next = (offset += s.step) >> 16;
-        if (pairs(t, next, lit)) { // row r + 1 stores AH
+        if (pairs(t, next, b, lit)) { // row r + 1 stores AH
             --n, ++r;
             offset += s.step;
         }
@@ -130,7 +130,8 @@ u16 size_of(i32 height, bool lit)
 // Writes height's scaler at `out` in the segment FS is bound to; returns
 // its size.  Each instruction goes in as one dword (and a last byte)
 // rather than byte by byte.
-template <bool LIT> u16 emit_set(i32 height, u8 AUX *out)
+template <bool LIT>
+u16 emit_set(i32 height, u8 AUX *out)
 {
     Shape s(height);
     u8 AUX *o = out;
@@ -143,11 +144,11 @@ template <bool LIT> u16 emit_set(i32 height, u8 AUX *out)
             now = t;
             store = STORE_AH; // t came with t - 1: mov [bp+d],ah
             if (t != in_ah) {
-                i32 next = s.step < 0x10000 ? t + 1 : (offset + s.step) >> 16; // the next texel drawn, if any
-                bool word = !LIT && !(t & 1) && next == t + 1 && t < last;
-                *(u32 AUX *)o = (word ? LOAD_AX : LOAD_AL[LIT]) | (u32)t << (LIT ? 24 : 16); // mov ax/al,[si+t] ([fs:si+t] lit)
-                if (LIT && LIGHT_IN_DGROUP) o[4] = 0x36;                                      // ss
-                if (LIT) o[load_bytes(LIT) - 1] = 0xD7;                                       // xlatb
+                bool word = pairs(t, s.step < 0x10000 ? t + 1 : (offset + s.step) >> 16, last, LIT);
+                *(u32 AUX *)o =
+                    (word ? LOAD_AX : LOAD_AL[LIT]) | (u32)t << (LIT ? 24 : 16); // mov ax/al,[si+t] ([fs:si+t] lit)
+                if (LIT && LIGHT_IN_DGROUP) o[4] = 0x36;                         // ss
+                if (LIT) o[load_bytes(LIT) - 1] = 0xD7;                          // xlatb
                 o += load_bytes(LIT); // (a plain load's 4th byte: the next store's)
                 in_ah = word ? t + 1 : -1;
                 store = STORE_AL[LIT]; // mov [bp+d],al ([di+d] lit)
