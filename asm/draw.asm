@@ -118,19 +118,14 @@ PROC    asm_draw_walls v:word, height:word, textures:word, screen:word
         jmp     short @@next
 ; `clipped` and void_slice (shared with the lit loops) take bp = rows * 4
 ; and di = screen + i, and store through GS
-@@own:  push    bp                      ; clipped: the slice, fs:si = texture column
+@@own:  mov     ax,clipped              ; clipped: the slice, fs:si = texture column
+        jmp     short @@old
+@@void: mov     ax,void_slice           ; void_slice: nothing hit
+@@old:  push    bp                      ; keep screen + i and &v->slice[i]
         push    di
-        mov     di,bp
-        mov     bp,bx
-        call    clipped
-        pop     di
-        pop     bp
-        jmp     short @@next
-@@void: push    bp                      ; void_slice: nothing hit
-        push    di
-        mov     di,bp
-        mov     bp,bx
-        call    void_slice
+        mov     di,bp                   ; di = screen + i
+        mov     bp,bx                   ; bp = rows * 4
+        call    ax                      ; the slice
         pop     di
         pop     bp
         jmp     short @@next

@@ -96,31 +96,20 @@ i32 texel(const Shape &s, i32 r) { return (s.offset + r * s.step) >> 16; }
 // rise one at a time; from one a row on the next row has the next.
 bool pairs(i32 t, i32 next, i32 last, bool lit) { return !lit && !(t & 1) && next == t + 1 && t < last; }
 
-// The loads emit makes: one for each texel drawn, less the pairs.
+// The loads emit makes at most: one for each texel drawn, less the pairs
+// where every texel of a range is drawn (under a texel a row); from one a
+// row on, one a row (exact from two a row on, or lit).
 i32 loads(const Shape &s, bool lit)
 {
     if (!s.rows) return 0;
-    i32 a = texel(s, 0), b = texel(s, s.rows - 1);
-    if (s.step < 0x10000) { // every texel a..b, a word for each even t < b
-        i32 n = b - a + 1;
-        return lit || b == a ? n : n - ((b - 1) / 2 - (a + 1) / 2 + 1);
-    }
-    if (lit || s.step >= 0x20000) return s.rows; // a new texel every row, never the next one
-    i32 n = s.rows, t = a;
-    fix16_16 offset = s.offset;
-    for (i32 r = 0; r + 1 < s.rows; ++r) {
-        i32 next = (offset += s.step) >> 16;
-        if (pairs(t, next, b, lit)) { // row r + 1 stores AH
-            --n, ++r;
-            offset += s.step;
-        }
-        t = offset >> 16;
-    }
-    return n;
+    if (s.step >= 0x10000) return s.rows;
+    i32 a = texel(s, 0), b = texel(s, s.rows - 1), n = b - a + 1; // every texel a..b, a word for each even t < b
+    return lit || b == a ? n : n - ((b - 1) / 2 - (a + 1) / 2 + 1);
 }
 
-// The bytes emit(height, lit) makes, counted without making them: a store a
-// row, the loads, 1 for the RETF.
+// The bytes emit(height, lit) makes at most, counted without making them:
+// a store a row, the loads, 1 for the RETF.  A set's segments are sized and
+// split by these counts (a scaler's own bytes are never more).
 u16 size_of(i32 height, bool lit)
 {
     Shape s(height);
@@ -130,8 +119,7 @@ u16 size_of(i32 height, bool lit)
 // Writes height's scaler at `out` in the segment FS is bound to; returns
 // its size.  Each instruction goes in as one dword (and a last byte)
 // rather than byte by byte.
-template <bool LIT>
-u16 emit_set(i32 height, u8 AUX *out)
+u16 emit(i32 height, bool lit, u8 AUX *out)
 {
     Shape s(height);
     u8 AUX *o = out;
@@ -144,23 +132,22 @@ u16 emit_set(i32 height, u8 AUX *out)
             now = t;
             store = STORE_AH; // t came with t - 1: mov [bp+d],ah
             if (t != in_ah) {
-                bool word = pairs(t, s.step < 0x10000 ? t + 1 : (offset + s.step) >> 16, last, LIT);
+                bool word = pairs(t, s.step < 0x10000 ? t + 1 : (offset + s.step) >> 16, last, lit);
                 *(u32 AUX *)o =
-                    (word ? LOAD_AX : LOAD_AL[LIT]) | (u32)t << (LIT ? 24 : 16); // mov ax/al,[si+t] ([fs:si+t] lit)
-                if (LIT && LIGHT_IN_DGROUP) o[4] = 0x36;                         // ss
-                if (LIT) o[load_bytes(LIT) - 1] = 0xD7;                          // xlatb
-                o += load_bytes(LIT); // (a plain load's 4th byte: the next store's)
+                    (word ? LOAD_AX : LOAD_AL[lit]) | (u32)t << (lit ? 24 : 16); // mov ax/al,[si+t] ([fs:si+t] lit)
+                if (lit && LIGHT_IN_DGROUP) o[4] = 0x36;                         // ss
+                if (lit) o[load_bytes(lit) - 1] = 0xD7;                          // xlatb
+                o += load_bytes(lit); // (a plain load's 4th byte: the next store's)
                 in_ah = word ? t + 1 : -1;
-                store = STORE_AL[LIT]; // mov [bp+d],al ([di+d] lit)
+                store = STORE_AL[lit]; // mov [bp+d],al ([di+d] lit)
             }
         }
         *(u32 AUX *)o = store | d;
-        o += store_bytes(LIT);
+        o += store_bytes(lit);
     }
     *o++ = 0xCB; // retf
     return (u16)(o - out);
 }
-u16 emit(i32 height, bool lit, u8 AUX *out) { return lit ? emit_set<true>(height, out) : emit_set<false>(height, out); }
 
 // FS while a scaler is written into its segment: the caller's is put back.
 u16 fs_now()
@@ -190,7 +177,7 @@ bool build(Set *k)
     s = 0;
     plat::bind_aux(k->segment[0]);
     for (i32 rows = 0; rows <= VIEW_H; ++rows) {
-        if (used + bytes[rows] > size[s]) plat::bind_aux(k->segment[++s]), used = 0; // the same split
+        if (used + bytes[rows] > size[s]) plat::bind_aux(k->segment[++s]), used = 0; // never later than the sizes split
         k->far_table[rows] = (u32)k->segment[s].seg << 16 | used;
         used += emit(rows, k->lit, aux_ptr<u8>(k->segment[s]) + used);
     }
