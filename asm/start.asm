@@ -13,7 +13,8 @@
         EXTRN   __bss_start:BYTE, __bss_end:BYTE ; raycastr.ld: the .bss bounds
         EXTRN   __stack_top:BYTE, __prog_paras:ABS ; the stack's top, PSP..stack paragraphs
         EXTRN   cpu_fault:PROC                  ; platform.cpp: [[noreturn]] (vector, cs, ip)
-        EXTRN   fault_action:PROC               ; fault.cpp: bool (vector, in_service, code)
+        EXTRN   fault_action:PROC               ; fault.cpp: bool (vector, in_service, code), variants segment
+        EXTRN   __variants_paras:ABS            ; the variants segment's paragraph from CS (raycastr.ld)
         PUBLIC  _start, asm_exit, asm_crit_isr, asm_fault_install, asm_fault_restore
         PUBLIC  dgroup_seg, psp_seg, asm_crit_code
 
@@ -111,6 +112,10 @@ ENDP    asm_crit_isr
 ; function the host unit tests run) on a stack of its own: chain to the
 ; handler found, or leave through cpu_fault.  A fault pushes the IP of the
 ; faulting instruction itself, so an iret would run it again, for ever.
+; Never run on a good day, so all of it lives in the variants segment
+; (CODESEG variants, with fault_action): the vectors point there, and
+; calls among them are near; only the jump to cpu_fault goes far.
+        CODESEG variants
 STRUC FaultFrame                        ; the stack as dispatch sees it
 .es             dw ?                    ; the interrupted code's es, ds
 .ds             dw ?
@@ -163,12 +168,12 @@ PROC    dispatch NEAR
         mov     [cs:dispatch_esp],esp   ; the interrupted stack, kept
         mov     [cs:dispatch_ss],ss
         cld                             ; DF = 0 (the flags come back on iret)
-        mov     es,[word cs:dgroup_seg] ; es:di = fault_code
+        mov     es,[word cs:fault_dgroup] ; es:di = fault_code
         mov     di,fault_code
         lds     si,[bp+FaultFrame.ip]        ; ds:si = the pushed cs:ip
         mov     cx,FAULT_CODE_LEN       ; memcpy(fault_code, cs:ip, 16)
         rep     movsb
-        mov     ds,[word cs:dgroup_seg] ; ds = DGROUP
+        mov     ds,[word cs:fault_dgroup] ; ds = DGROUP
         mov     al,0Bh                  ; OCW3: read the in-service register
         out     20h,al
         in      al,20h                  ; al = master ISR
@@ -185,7 +190,7 @@ PROC    dispatch NEAR
         push    edx
         push    ebx
         push    eax
-        call    dword fault_action      ; al = 1: a fault, 0: not ours
+        call    dword fault_action      ; al = 1: a fault, 0: not ours (near: this segment)
         add     esp,12                  ; drop the arguments
         pop     ecx                     ; ecx = vector
         mov     ss,[cs:dispatch_ss]     ; back on the interrupted stack
@@ -217,7 +222,7 @@ ENDP    dispatch
 ; cpu_fault, which gives every vector, text mode and the keyboard back,
 ; says where and exits.
 PROC    fault NEAR
-        mov     ax,[word cs:dgroup_seg] ; ss:esp = top of the DGROUP stack
+        mov     ax,[word cs:fault_dgroup] ; ss:esp = top of the DGROUP stack
         mov     ss,ax                   ;   (IF = 0 since the int)
         mov     esp,__stack_top
         mov     ds,ax                   ; ds = es = ss (compiler assumption)
@@ -235,8 +240,13 @@ PROC    fault NEAR
         call    end_in_service
         cld                             ; DF = 0 for C++
         xor     ebp,ebp                 ; ebp = 0
+        push    dword 0                 ; the near return cpu_fault never takes
+        mov     ax,cs                   ; ax = .text = this segment - __variants_paras
+        sub     ax,__variants_paras
+        push    ax                      ; far target .text:cpu_fault
+        push    word cpu_fault
         sti                             ; the timer and keyboard run again
-        call    dword cpu_fault         ; never returns
+        retf                            ; cpu_fault(vector, cs, ip): never returns
 ENDP    fault
 
 ; end_in_service(dx = a PIC's command port, 20h or A0h): a specific EOI
@@ -262,10 +272,21 @@ PROC    end_in_service NEAR
         RET
 ENDP    end_in_service
 
+fault_dgroup    dw 0                    ; DGROUP paragraph (asm_fault_install)
+chain_to        dd 0                    ; the old handler being chained to
+dispatch_esp    dd 0                    ; the interrupted ss:esp in dispatch
+dispatch_ss     dw 0
+
+        CODESEG
+
 ; extern "C" void asm_fault_install(void): every vector of fault_list to its
-; entry, the old handler into fault_old (plat::begin)
+; entry in the variants segment, the old handler into fault_old (plat::begin)
 PROC    asm_fault_install
         USES    ebx, esi, edi, es
+        mov     cx,cs                   ; cx = the variants segment
+        add     cx,__variants_paras
+        mov     es,cx                   ; fault_dgroup = DGROUP, for the entries
+        mov     [word es:fault_dgroup],ds
         mov     si,fault_list           ; si = {vector, entry} pairs
 @@next: mov     al,[si]                 ; al = vector (FFh: the end)
         cmp     al,0FFh
@@ -278,8 +299,7 @@ PROC    asm_fault_install
         mov     [word fault_old+di+2],es
         mov     dx,[si+1]               ; ds:dx = the entry
         push    ds
-        push    cs
-        pop     ds
+        mov     ds,cx
         mov     ah,25h                  ; int 21h/25h: set the vector
         int     21h
         pop     ds
@@ -310,10 +330,6 @@ PROC    asm_fault_restore
 @@done: RET
 ENDP    asm_fault_restore
 
-chain_to        dd 0                    ; the old handler being chained to
-dispatch_esp    dd 0                    ; the interrupted ss:esp in dispatch
-dispatch_ss     dw 0
-
 ; [[noreturn]] void asm_exit(int code)  -- after plat::die closed services
 PROC    asm_exit code:dword
         mov     eax,[code]              ; al = code
@@ -328,7 +344,8 @@ psp_seg dw      0                       ; the program's PSP
 asm_crit_code db 0FFh                   ; the last int 24h's error code (FFh: none)
 msg386  db      'RAYCASTR needs a 386 or better.', 13, 10, '$'
 
-; (in DGROUP: the code segment is full)
+; (in DGROUP: the code segment is full; the entries' offsets are in the
+; variants segment)
 fault_list      db 00h                  ; {vector, entry}, FFh at the end
                 dw asm_divide_isr
                 db 01h

@@ -1,10 +1,18 @@
 // fault.cpp -- see fault.h.
 #include "dos/fault.h"
 
+// RAYCASTR.EXE: fault_action and is_bound in the variants segment, with
+// asm/start.asm's dispatch that calls it near; they call nothing outside it.
+#if defined(RC_DOS)
+#define FAR_CODE __attribute__((section(".variants")))
+#else
+#define FAR_CODE
+#endif
+
 namespace {
 // BOUND (62h /r) after any prefixes: segment overrides, operand and
 // address size, LOCK, REP.  A BOUND faults with CS:IP at its first prefix.
-bool is_bound(const u8 *code)
+FAR_CODE bool is_bound(const u8 *code)
 {
     int i = 0;
     while (i < FAULT_CODE_LEN) {
@@ -22,7 +30,7 @@ bool is_bound(const u8 *code)
 // service at the master PIC when its handler runs, a fault is not.  Int 5
 // is also Print Screen, raised by an INT 5 (the BIOS keyboard handler's),
 // whose CS:IP is the instruction after it, never a BOUND.
-extern "C" bool fault_action(u32 vector, u32 in_service, const u8 *code)
+extern "C" FAR_CODE bool fault_action(u32 vector, u32 in_service, const u8 *code)
 {
     switch (vector) {
     case 0x05: return is_bound(code);

@@ -6,7 +6,9 @@
  *                    asm/cast.asm, asm/dda.asm, asm/fine.asm and
  *                    asm/float.asm and the overhead map
  *                    (src/render/overhead.cpp), called far from their near
- *                    entries in .text
+ *                    entries in .text; the CPU fault handlers of
+ *                    asm/start.asm and src/dos/fault.cpp, the vectors'
+ *                    targets
  *   SS = DS = ES  -> DGROUP: null guard, .rodata, .data, .bss, stack
  *   int 21h/48h   -> every larger table, texture and buffer (src/dos/)
  *

@@ -56,6 +56,8 @@ bool engine_plan(Engine *e, u32 effects);
 // in *err.
 ExitCode engine_load(Engine *e, const char *scene_path, Text *err);
 void engine_free(Engine *e);
+// The ScreenBuffer black (engine_load, the overhead map's end).
+void clear_screen_buffer(Engine *e);
 
 // /P: the precision variant's GenView, with the tables it needs (false:
 // no memory for them).
@@ -65,11 +67,11 @@ bool engine_precision(Engine *e, Precision p, Text *err);
 // the walls while it is on; off, the next frame is drawn and presented whole.
 void engine_overhead(Engine *e, bool on);
 
-void render_frame(Engine *e);   // GenView + DrawFrame (or the overhead map) into ScreenBuffer
-void forget_fill(Engine *e);    // the ScreenBuffer is not known: fill every column, present it whole
+void render_frame(Engine *e); // GenView + DrawFrame (or the overhead map) into ScreenBuffer
+void forget_fill(Engine *e);  // the ScreenBuffer is not known: fill every column, present it whole
 void present_frame(Engine *e, Beam *beam = nullptr); // ScreenBuffer + face onto the screen, racing `beam`
 void beam_time(Engine *e, Beam *b); // what a present takes (Beam): the screen must be the ScreenBuffer's
-void present_screen(Engine *e); // layout, then present_frame
+void present_screen(Engine *e);     // layout, then present_frame
 
 // Output of the batch switches.
 const char *save_screen_pcx(Engine *e, const char *name);       // the 320x200 screen

@@ -33,7 +33,7 @@ function site(exe, symbol) {
   return { at, offset: at + exe.readUInt16LE(8) * 16 };
 }
 
-const FRAME = "present_frame(Engine*)";
+const FRAME = "present_frame(Engine*, Beam*)";
 // code: the bytes planted; ip: the offsets from the symbol the message may
 // name (a fault: the instruction, a trap: the one after); keys: typed while
 // it runs (a fault in int 9 needs a key).
