@@ -29,6 +29,12 @@ function parseReport(lines) {
   return { memory: +m[2][1], frames: +m[3][1], ticks: +m[4][1], fps: +m[5][1] };
 }
 
+// The report's Position line ("" if none), found by its name: other lines
+// (Shown) come between it and the first six.
+function positionLine(lines) {
+  return lines.find((l) => l.startsWith("Position: ")) ?? "";
+}
+
 // BIOS timer: 1193182 / 65536 ticks per second.
 const TICKS_PER_SECOND = 18.2065;
 
@@ -51,4 +57,4 @@ function checkReport(lines, { frames } = {}) {
   assert.ok(r.memory >= 220 && r.memory <= 640, `Memory ${r.memory}k within 220k..640k`);
 }
 
-module.exports = { harness, paths, checkReport, parseReport, TICKS_PER_SECOND };
+module.exports = { harness, paths, checkReport, parseReport, positionLine, TICKS_PER_SECOND };

@@ -17,7 +17,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync, spawn, spawnSync } = require("child_process");
-const { harness, checkReport } = require("./common");
+const { harness, checkReport, positionLine } = require("./common");
 
 const [zip, dataDir, host] = process.argv.slice(2);
 const ROOT = path.resolve(__dirname, "../..");
@@ -130,7 +130,7 @@ test("dist", async (t) => {
         keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { hold: "ESC", ms: 150 }],
       });
       checkReport(r.lines);
-      assert.equal(r.lines[6], "Position: 224 288 0.00", `DEMO.SCN's start position: ${r.lines[6]}`);
+      assert.equal(positionLine(r.lines), "Position: 224 288 0.00", `DEMO.SCN's start position: ${positionLine(r.lines)}`);
       assert.equal(r.errorlevel, 0, `errorlevel ${r.errorlevel} = 0`);
     });
   } finally {

@@ -11,7 +11,7 @@ const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
 const { geometry } = require("../../tools/harness/lib/layout");
-const { harness, paths } = require("./common");
+const { harness, paths, positionLine } = require("./common");
 const { inBox } = require("../../tools/harness/lib/screen");
 
 const ROOT = path.join(__dirname, "../..");
@@ -23,8 +23,8 @@ test("f12", async (t) => {
       { hold: "F12", ms: 100 }, { wait: 500 }, { hold: "ESC", ms: 150 }],
   });
   assert.equal(r.errorlevel, 0, `errorlevel ${r.errorlevel} = 0`);
-  const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");
-  assert.ok(m !== null, `position ${JSON.stringify(r.lines[6])}`);
+  const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));
+  assert.ok(m !== null, `position ${JSON.stringify(positionLine(r.lines))}`);
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "f12-"));
   execFileSync(path.join(path.dirname(path.resolve(paths().exe)), "raycastr-host"),
     ["data/DEMO.SCN", `/POV:${m[1]},${m[2]},${m[3]}`, `/SHOT:${path.join(dir, "H.PCX")}`], { cwd: ROOT });

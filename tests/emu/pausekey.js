@@ -13,7 +13,7 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths, checkReport } = require("./common");
+const { harness, paths, checkReport, positionLine } = require("./common");
 
 const PRESSES = 200;
 
@@ -26,8 +26,8 @@ test("pausekey", async (t) => {
     });
     checkReport(r.lines);
     assert.equal(r.errorlevel, 0);
-    const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");
-    assert.ok(m, `position line ${JSON.stringify(r.lines[6])}`);
+    const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));
+    assert.ok(m, `position line ${JSON.stringify(positionLine(r.lines))}`);
     const deg = +m[3];
     assert.ok(deg > 0 && deg < 90, `RIGHT after Pause turned the view (south of east): ${deg} degrees`);
   });

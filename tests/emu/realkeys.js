@@ -7,7 +7,7 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths, checkReport } = require("./common");
+const { harness, paths, checkReport, positionLine } = require("./common");
 const { missingTools } = require("../../tools/harness/lib/xwindow");
 
 const SKIP = 77;
@@ -27,8 +27,8 @@ test("realkeys", async () => {
     keys: [{ waitVideo: "640x400" }, { wait: 500 }, { hold: "UP", ms: 1500 }, { wait: 300 }, { hold: "ESC", ms: 150 }],
   });
   checkReport(r.lines);
-  const pos = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");
-  assert.ok(pos !== null, `position line: ${r.lines[6]}`);
+  const pos = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));
+  assert.ok(pos !== null, `position line: ${positionLine(r.lines)}`);
   assert.ok(+pos[1] > 224, `Up moved the view east: x ${pos[1]} > 224`);
   assert.ok(+pos[2] === 288 && pos[3] === "0.00", `along its line, still facing 0.00: y ${pos[2]}, ${pos[3]} degrees`);
   assert.equal(r.errorlevel, 0, `errorlevel ${r.errorlevel} = 0`);

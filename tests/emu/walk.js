@@ -19,7 +19,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths, checkReport } = require("./common");
+const { harness, paths, checkReport, positionLine } = require("./common");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { diffImage } = require("../../tools/harness/lib/diffpage");
 
@@ -40,8 +40,8 @@ async function phase(name, pov, keys) {
     keys: [{ waitVideo: "640x400" }, { wait: 1500 }, ...keys, { wait: 600 }, { shot: "end" }, { hold: "ESC", ms: 150 }],
   });
   checkReport(r.lines);
-  const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(r.lines[6] ?? "");
-  assert.ok(m !== null, `${name}: position line ${JSON.stringify(r.lines[6])}`);
+  const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));
+  assert.ok(m !== null, `${name}: position line ${JSON.stringify(positionLine(r.lines))}`);
   assert.ok(r.errorlevel === 0 && r.shellContinued && r.shots.at(-1).width === 720,
     `${name}: errorlevel ${r.errorlevel}, the shell went on, text mode`);
   const pos = { x: +m[1], y: +m[2], deg: +m[3] };
