@@ -76,6 +76,10 @@ add_test(NAME asm_style_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/asm_style.s
 # The layers of docs/design.md: no include upward, sideways or in a cycle.
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh)
 add_test(NAME layers_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers.sh --selftest)
+# Every path the docs and the sources name exists in the tree; the selftest
+# plants stale ones in a scratch doc and must see each caught.
+add_test(NAME docs_paths COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_paths.sh)
+add_test(NAME docs_paths_selftest COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_paths.sh --selftest)
 
 # ---- fuzzing (tests/fuzz): libFuzzer targets for the scene parser and the PCX
 # decoder, built by clang++ from the same core sources with ASan and UBSan.

@@ -76,14 +76,14 @@ test("interrupts count as other; a stage ends when its root returns", () => {
 
 test("code in the variants' segment (CS + __variants_paras) is named from the map's .variants section", () => {
   const v = readMap(`.text           0x00000000     0xf7c0 load address 0x00000020
- .text          0x0000e8b0       0x3c obj/asm_variants.o
+ .text          0x0000e8b0       0x3c obj/asm_dda.o
                 0x0000e8b0                asm_view_dda
                 0x0000f7c0                __text_size = SIZEOF (.text)
                 0x00000f7c                __variants_paras = (__text_size / 0x10)
 
 .variants       0x00000000      0xb20 load address 0x0000f7e0
  *(.variants)
- .variants      0x00000000      0xb19 obj/asm_variants.o
+ .variants      0x00000000      0xb19 obj/asm_dda.o
                 0x00000b20                __variants_size = SIZEOF (.variants)
 `);
   assert.equal(v.variants.paras, 0xf7c);
@@ -91,6 +91,6 @@ test("code in the variants' segment (CS + __variants_paras) is named from the ma
   const line = (cs, ip) => fmt({ cs, ip, dis: "nop", bytes: "90", esp: 0x100 });
   const agg = aggregateText([line(0x1ed, 0xe8b0), line(0x1ed + 0xf7c, 0x10), line(0x1ed + 0xf7c + 0x200, 0)].join("\n") + "\n",
     { map: v, progCS: 0x1ed });
-  assert.equal(agg.routines.get("asm_variants.o").instructions, 1);
+  assert.equal(agg.routines.get("asm_dda.o").instructions, 1);
   assert.ok([...agg.routines.keys()].some((k) => /^compiled scalers/.test(k)), "a segment above both is a scaler's");
 });

@@ -1,4 +1,4 @@
-// The precision variants (src/variants.h) on the hard cases of
+// The precision variants (src/variants/variants.h) on the hard cases of
 // tools/accuracy/hard_cases.h: every variant hits where the exact ray hits,
 // with the right style (or the other one of a tie at a grid corner), a
 // distance within 1 % or 1.5 units before the clamps, the exact texture

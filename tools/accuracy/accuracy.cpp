@@ -1,4 +1,4 @@
-// accuracy -- measures the precision variants (src/variants.h) against the
+// accuracy -- measures the precision variants (src/variants/variants.h) against the
 // exact float64 grid intersection: a fixed set of POVs over data/FIG1.SCN,
 // DEMO.SCN, HARD.SCN (70 open positions each, fixed seed) plus the hard
 // cases of hard_cases.h.  Writes JSON to stdout:

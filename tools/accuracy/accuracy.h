@@ -1,4 +1,4 @@
-// accuracy.h -- host-only: the precision variants (src/variants.h) against
+// accuracy.h -- host-only: the precision variants (src/variants/variants.h) against
 // the exact float64 grid intersection of the ray each variant means to
 // cast.  Shared by tools/accuracy/accuracy.cpp (the measurement) and
 // tests/unit/test_variants.cpp (the hard cases).

@@ -19,7 +19,7 @@
 //   387     Intel 387 DX Math CoProcessor data sheet (240448), the
 //           instruction set table's clock counts (a range: its midpoint),
 //           and the i486 PRM's floating-point clock counts (x87 below), as
-//           86Box tabulates both (src/cpu/x87_timings.c, x87_timings_387
+//           86Box tabulates both (86Box's src/cpu/x87_timings.c, x87_timings_387
 //           and x87_timings_486); checked entry by entry against it
 //           (it prices fsub and the popping forms as fadd: the 387 figures
 //           for those are the data sheet's own).
