@@ -11,15 +11,11 @@ const { spawn } = require("child_process");
 const { makeBatch, parseConsole, MARK_RUN } = require("./batch");
 const { driveFor } = require("./files");
 const { startXvfb, playX } = require("./xwindow");
+const { onInterrupt } = require("./cli");
+const { dosboxConf } = require("./dosboxconf");
 
 const LOG = "RUNLOG.TXT";
 
-function dosboxConf(dir, { cputype, cycles }) {
-  // usescancodes=false: SDL's key symbols, not the X server's keycode table.
-  return "[sdl]\nusescancodes=false\n" + `[cpu]\ncore=normal\ncputype=${cputype}\ncycles=${cycles}\n` +
-    "[mixer]\nnosound=true\n[speaker]\npcspeaker=false\n" +
-    `[autoexec]\nmount c "${dir}"\nc:\ncall RUN.BAT\nexit\n`;
-}
 
 async function runDosbox074(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000",
@@ -34,7 +30,9 @@ async function runDosbox074(opts) {
     }
     const program = path.basename(exe).toUpperCase();
     fs.writeFileSync(path.join(dir, "RUN.BAT"), makeBatch({ program, args, logFile: LOG }));
-    fs.writeFileSync(path.join(dir, "dosbox.conf"), dosboxConf(dir, { cputype, cycles }));
+    // usescancodes=false: SDL's key symbols, not the X server's keycode table.
+    fs.writeFileSync(path.join(dir, "dosbox.conf"), dosboxConf({ cputype, cycles, quiet: true, usescancodes: "false",
+      autoexec: [`mount c "${dir}"`, "c:", "call RUN.BAT", "exit"] }));
     const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, () => readLog(dir), x && x.display);
     const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN).catch((e) => { run.kill(); throw e; });
     const [log] = await Promise.all([run.done, played]);
@@ -57,6 +55,8 @@ function spawnDosbox(conf, timeoutMs, seenSoFar, display) {
   let child;
   const done = new Promise((resolve, reject) => {
     child = spawn("dosbox", ["-conf", conf, "-exit"], { env, stdio: ["ignore", "pipe", "pipe"] });
+    const forget = onInterrupt(() => child.kill("SIGKILL"));  // DOSBox ends with this process
+    child.on("exit", forget);
     let log = "";
     child.stdout.on("data", (d) => (log += d));
     child.stderr.on("data", (d) => (log += d));
