@@ -11,7 +11,7 @@
 # asm/ tools/ tests/ docs/ data/ cmake/ dist/), not glued to a word before it,
 # and goes on with letters, digits and _ . - / (so `asm/*.asm` or
 # `tests/golden/<name>.pcx` is checked up to the folder, `asm/`, and
-# `tests/golden/`).  A sentence's full stop is not part of it.  It names a
+# `tests/golden/`, and so is an ellipsis: `tools/....js`).  A sentence's full stop is not part of it.  It names a
 # file when its last part has an extension (`src/render/cast.cpp`) and a
 # folder when it ends in `/` (`src/dos/`); other tokens (`asm/C` in the
 # ratio asm/C++) are not paths.  It must exist relative to the top.
@@ -41,6 +41,7 @@ tokens() {
     while (match(line, /(^|[^A-Za-z0-9_.\/:-])(src|asm|tools|tests|docs|data|cmake|dist)\/[A-Za-z0-9_.\/-]*/)) {
       tok = substr(line, RSTART, RLENGTH)
       if (tok !~ /^[a-z]/) tok = substr(tok, 2)
+      if (index(tok, "...")) tok = substr(tok, 1, index(tok, "...") - 1)
       f = FILENAME; if (index(f, top) == 1) f = substr(f, length(top) + 1)
       print f ":" FNR ":" tok
       line = substr(line, RSTART + RLENGTH)
@@ -81,16 +82,17 @@ if [ "${1:-}" = "--selftest" ]; then
   copy=$scratch/tree
   mkdir -p "$copy/docs" "$copy/src/render" "$copy/asm"
   touch "$copy/src/render/cast.cpp" "$copy/asm/cast.asm"
+  # (each written with '' inside its first folder so that this file names none)
   planted=(
-    'The caster is `src/cast.cpp`.'
-    'See src/render/gone.h, which is stale.'
-    '(docs/nowhere.md)'
-    'the stage folder tools/stages2/ holds them'
-    'asm/cast.asm and asm/fine.asm'
+    'The caster is `sr''c/cast.cpp`.'
+    'See sr''c/render/gone.h, which is stale.'
+    '(doc''s/nowhere.md)'
+    'the stage folder tool''s/stages2/ holds them'
+    'as''m/cast.asm and as''m/fine.asm'
   )
   missed=0
   for s in "${planted[@]}"; do
-    printf 'Clean: `src/render/cast.cpp`, asm/*.asm, src/render/, asm/C++ 3.0.\n%s\n' "$s" > "$copy/docs/a.md"
+    printf 'Clean: `src/render/cast.cpp`, asm/*.asm, src/render/, asm/C++ 3.0, tools/....js.\n%s\n' "$s" > "$copy/docs/a.md"
     if check "$copy" "$copy/docs/a.md" >/dev/null; then
       echo "docs_paths: not caught: $s"
       missed=1
