@@ -13,14 +13,11 @@
         INCLUDE "tasm.inc"
         IDEAL
         P386
-        INCLUDE "layout.inc"            ; KEY_CTRL KEY_E0 KEY_PAUSE
+        INCLUDE "layout.inc"            ; KEY_CTRL KEY_E0 KEY_PAUSE KEY_C KEY_BREAK
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
         PUBLIC  kb_state, kb_hit, kb_break
         PUBLIC  asm_input_install, asm_input_restore, asm_break_isr
-
-KEY_C     EQU   2Eh
-BREAK_KEY EQU   0C6h                    ; E0 46: Break while Ctrl is held
 
         CODESEG
 ;---------------------------------------------------------------------------
@@ -47,7 +44,7 @@ PROC    kb_isr NEAR
         mov     [byte kb_state+bx],al   ; kb_state[bx] = pressed
         jz      short @@eoi             ; releases need no more checks
         mov     [byte kb_hit+bx],al     ; kb_hit[bx] = 1 until read
-        cmp     bl,BREAK_KEY            ; Ctrl+Break or Ctrl+C?
+        cmp     bl,KEY_BREAK            ; Ctrl+Break or Ctrl+C?
         je      short @@ctrl
         cmp     bl,KEY_C                ; if (bl != 'C') done
         jne     short @@eoi

@@ -121,10 +121,10 @@ void sync_bios_shift_flags()
     u8 f2 = 0;
     if (held(key::CTRL)) f2 |= 0x01;
     if (held(key::ALT)) f2 |= 0x02;
-    if (held(0x46)) f2 |= 0x10;
-    if (held(0x45)) f2 |= 0x20;
-    if (held(0x3A)) f2 |= 0x40;
-    if (held(0x52) || held(0xD2)) f2 |= 0x80;
+    if (held(key::SCROLL)) f2 |= 0x10;
+    if (held(key::NUM)) f2 |= 0x20;
+    if (held(key::CAPS)) f2 |= 0x40;
+    if (held(key::INSERT) || held(key::E0 | key::INSERT)) f2 |= 0x80;
     set_bios8(KB_FLAGS2, f2);
     u8 f3 = (u8)(bios8(KB_FLAGS3) & 0xF0); // clears the E0 / E1 prefix state
     if (held(key::E0 | key::CTRL)) f3 |= 0x04;

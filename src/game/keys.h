@@ -9,5 +9,8 @@
 namespace key {
 constexpr u8 ESC = 0x01, MINUS = 0x0C, PLUS = 0x0D, TAB = 0x0F, CTRL = 0x1D, LSHIFT = 0x2A, COMMA = 0x33, PERIOD = 0x34,
              RSHIFT = 0x36, ALT = 0x38, KP_MINUS = 0x4A, KP_PLUS = 0x4E, F12 = 0x58, UP = 0x48, LEFT = 0x4B,
-             RIGHT = 0x4D, DOWN = 0x50, E0 = 0x80, PAUSE = 0xC5;
+             RIGHT = 0x4D, DOWN = 0x50, E0 = 0x80, PAUSE = 0xC5, C = 0x2E, CAPS = 0x3A, NUM = 0x45, SCROLL = 0x46,
+             INSERT = 0x52;
+// Break is E0 46, Scroll Lock's code after an E0 prefix, sent while Ctrl is held.
+constexpr u8 BREAK = E0 | SCROLL;
 } // namespace key

@@ -204,6 +204,8 @@ int main(int argc, char **argv)
     constant("KEY_CTRL", key::CTRL, "left Ctrl; right Ctrl is KEY_E0 + KEY_CTRL", "key::CTRL");
     constant("KEY_E0", key::E0, "added to the index of a code after an E0 prefix", "key::E0");
     constant("KEY_PAUSE", key::PAUSE, "kb_hit index of Pause (E1 1D 45 ...), a code no key sends", "key::PAUSE");
+    constant("KEY_C", key::C, "C, which with Ctrl breaks as Ctrl+Break does", "key::C");
+    constant("KEY_BREAK", key::BREAK, "Break (E0 46), sent while Ctrl is held", "key::BREAK");
     line("; variants/variants.h");
     constant("FINE_ANGLES", FINE_ANGLES, "fine's angle units a turn (1/16 degree)");
     constant("FINE_Q", FINE_Q, "a quadrant of them");
