@@ -49,6 +49,7 @@ add_subdirectory(tools/accuracy)
 include(cmake/dos.cmake)
 # Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
+    src/game/game.cpp src/game/replay.cpp
     src/engine/selftest.cpp src/dos/main.cpp src/dos/platform.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})

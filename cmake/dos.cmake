@@ -23,8 +23,9 @@ set(DOS_FLOAT_CXXFLAGS ${DOS_CXXFLAGS} -ffp-contract=off)
 list(REMOVE_ITEM DOS_FLOAT_CXXFLAGS -mno-80387)
 
 # COLD files run once or between frames (parsing, the report, /SELFTEST, DOS
-# services): -Oz, the smallest code, so that the one 64 KB code segment keeps
-# room for the asm; nothing a frame runs is among them.
+# services, the frame loop's bookkeeping around the stages): -Oz, the
+# smallest code, so that the one 64 KB code segment keeps room for the asm
+# and the Memory line stays high; no stage of a frame is among them.
 set(DOS_COLD_CXXFLAGS ${DOS_CXXFLAGS})
 list(TRANSFORM DOS_COLD_CXXFLAGS REPLACE "^-Os$" "-Oz")
 

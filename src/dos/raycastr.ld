@@ -17,7 +17,12 @@
 OUTPUT_ARCH(i386)
 ENTRY(_start)
 
-STACK_SIZE = 0x2000;
+/* The deepest stack seen is 4248 bytes (the stack filled with a pattern at
+ * entry, its untouched bottom found at exit, in DOSBox-X: /SHOT and /MAP
+ * through save_screen_pcx; /BENCH, play, /P:*, the lit scenes, /VIEW and
+ * the error exits 4088-4092); 5632 leaves 1384 bytes for the interrupt
+ * handlers and the BIOS calls that run on it. */
+STACK_SIZE = 0x1600;
 MZ_HDR     = 0x20;                      /* header: 2 paragraphs            */
 
 SECTIONS
