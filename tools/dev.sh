@@ -36,15 +36,14 @@ build() {
 }
 
 # Only what running needs: RAYCASTR.EXE and data/, quietly, in one line
-# (about 40 s on a fresh clone with 2 cores; the tests' targets are left
-# for `test`).
+# (the tests' targets are left for `test`; README.md gives measured times).
 build_run() {
   local LOG=$BUILD/dev-run.log
   mkdir -p "$BUILD"
-  echo "dev.sh: building RAYCASTR.EXE and data/ into build/ (about 15 s the first time; log: build/dev-run.log)"
+  echo "dev.sh: building RAYCASTR.EXE and data/ into build/ (log: build/dev-run.log)"
   cmake -S "$ROOT" -B "$BUILD" >"$LOG" 2>&1 || { cat "$LOG"; exit 1; }
   cmake --build "$BUILD" -j2 --target RAYCASTR.EXE_exe stage_data >>"$LOG" 2>&1 || { cat "$LOG"; exit 1; }
-  echo "dev.sh: starting RAYCASTR.EXE (about 1 s to the first frame at 3000 cycles)"
+  echo "dev.sh: starting RAYCASTR.EXE (its report's Start-up line: the time to its first frame)"
 }
 
 # A window when there is a display; otherwise a headless DOSBox-X run that
@@ -70,9 +69,16 @@ run_tests() {
   cd "$BUILD" && exec ctest --output-on-failure -j2
 }
 
-case "${1:-}" in
+USAGE="usage: tools/dev.sh run|test|web
+  run   install what is missing, build RAYCASTR.EXE and data/, play it
+  test  the same install, build everything, run every test (ctest -j2)
+  web   the same install, build build/web/, serve it on 127.0.0.1:8000 (PORT=n: another)"
+
+[ $# -eq 1 ] || { echo "tools/dev.sh: one command wanted" >&2; echo "$USAGE" >&2; exit 1; }
+case "$1" in
   run) install_missing; install_harness; build_run; run ;;
   test) install_missing; install_harness; build; run_tests ;;
   web) install_missing; install_harness; web ;;
-  *) echo "usage: tools/dev.sh run|test|web" >&2; exit 2 ;;
+  -h|--help) echo "$USAGE" ;;
+  *) echo "tools/dev.sh: no command $1" >&2; echo "$USAGE" >&2; exit 1 ;;
 esac

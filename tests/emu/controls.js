@@ -18,6 +18,7 @@
 //           demo_corner.pcx
 // Key holds are host milliseconds, so the tests ask for directions and
 // ratios, never for distances a given hold must reach.
+// ctest: timeout 400
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -9,6 +9,7 @@
 // go on matching E1 1D 45 E1 9D C5, and the ESC after the burst must end
 // the run (before the fix a lone E1 dropped the next five bytes whatever
 // they were, and the ESC was lost).
+// ctest: timeout 90
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

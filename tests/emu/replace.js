@@ -10,6 +10,7 @@
 // errorlevel 4, the message naming the failure, the state as found
 // (probe.js).  Then the images the refusals need no resident program for:
 // a read-only EXIST.PCX, a full root directory, RCTMP00-99 all present.
+// ctest: timeout 300
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
