@@ -257,8 +257,7 @@ void present_frame(Engine *e, Beam *beam)
     const u8 FRAME *frame = frame_ptr<u8>(e->frame);
     u8 AUX *screen = aux_ptr<u8>(video);
     PresentPlan plan;
-    e->routines->present_plan(&e->view, e->heights.height, e->strip_rows, e->view_known && e->face_drawn != 0,
-                                  &plan);
+    e->routines->present_plan(&e->view, e->heights.height, e->strip_rows, e->view_known && e->face_drawn != 0, &plan);
     bool face = e->plan.face && e->face + 1 != e->face_drawn;
     u32 start = plat::clock();
     if (beam && beam->race) {
@@ -271,7 +270,7 @@ void present_frame(Engine *e, Beam *beam)
     e->view_known = true;
     if (face) {
         e->routines->blit(frame + FACE_OFFSET + e->face * FACE_BYTES, FACE_W, screen + FACE_Y * SCREEN_W + FACE_X,
-                              FACE_W, FACE_H);
+                          FACE_W, FACE_H);
         e->face_drawn = e->face + 1;
     }
     if (!e->plan.face) e->face_drawn = -1;

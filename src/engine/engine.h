@@ -65,11 +65,11 @@ bool engine_precision(Engine *e, Precision p, Text *err);
 // the walls while it is on; off, the next frame is drawn and presented whole.
 void engine_overhead(Engine *e, bool on);
 
-void render_frame(Engine *e);   // GenView + DrawFrame (or the overhead map) into ScreenBuffer
-void forget_fill(Engine *e);    // the ScreenBuffer is not known: fill every column, present it whole
+void render_frame(Engine *e); // GenView + DrawFrame (or the overhead map) into ScreenBuffer
+void forget_fill(Engine *e);  // the ScreenBuffer is not known: fill every column, present it whole
 void present_frame(Engine *e, Beam *beam = nullptr); // ScreenBuffer + face onto the screen, racing `beam`
 void beam_time(Engine *e, Beam *b); // what a present takes (Beam): the screen must be the ScreenBuffer's
-void present_screen(Engine *e); // layout, then present_frame
+void present_screen(Engine *e);     // layout, then present_frame
 
 // Output of the batch switches.
 const char *save_screen_pcx(Engine *e, const char *name);       // the 320x200 screen

@@ -185,7 +185,6 @@ static i32 strip_bytes(const PresentPlan *p)
     return rows > 0 ? PRESENT_STRIP * rows : 0;
 }
 
-
 u32 beam_wait(const Beam *b, u32 now, const PresentPlan *p, i32 face_bytes)
 {
     if (!b->period || !b->row_kb) return 0;
