@@ -27,7 +27,6 @@ set(CORE_SOURCES
     src/game/options.cpp
     src/game/replay.cpp
     src/engine/engine.cpp
-    src/engine/load.cpp
     src/game/game.cpp
     src/game/report.cpp
     src/variants/variants.cpp
@@ -51,7 +50,7 @@ include(cmake/dos.cmake)
 # Run once or between frames, built for size (cmake/dos.cmake COLD).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
     src/engine/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/game/game.cpp src/game/replay.cpp
-    src/render/effects.cpp src/engine/load.cpp src/dos/fault.cpp)
+    src/render/effects.cpp src/dos/fault.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS

@@ -1,18 +1,147 @@
 // engine.cpp -- see engine.h.
 #include "engine/engine.h"
 #include "render/draw.h"
+#include "base/pcx.h"
 #include "platform.h"
 #include "render/present.h"
+#include "base/reader.h"
 #include "variants/variants.h"
 
+namespace {
+
+bool fail(Text *err, const char *file, const char *why)
+{
+    err->str("RAYCASTR: ").str(file).str(": ").str(why);
+    return false;
+}
+
+// Reads a w x h PCX into the segment FS is bound to: pixel (x, y) to
+// dst[x * xstep + y * ystep], straight from the decoder.  The first image
+// loaded supplies the palette (all share one); the others' are checked.
+bool load_pcx(Engine *e, const char *scene_file, const char *name, u16 w, u16 h, u8 AUX *dst, u16 xstep, u16 ystep,
+              bool *have_palette, Text *err)
+{
+    char path[80];
+    scene_path(scene_file, name, path, sizeof path);
+    PcxReader pcx;
+    u16 fw, fh;
+    const char *why = pcx.open(path, &fw, &fh);
+    if (!why && (fw != w || fh != h)) why = w == TEX ? "not 64x64" : "not 50x45";
+    for (u16 y = 0; !why && y < h; ++y, dst += ystep) why = pcx.read_row(dst, xstep);
+    if (!why) why = pcx.read_palette(*have_palette ? nullptr : e->palette);
+    if (why) return fail(err, path, why);
+    *have_palette = true;
+    return true;
+}
+
+bool load_textures(Engine *e, const char *scene_file, bool *have_palette, Text *err)
+{
+    plat::bind_aux(e->textures);
+    for (int s = 1; s <= STYLES; ++s) {
+        if (!e->scene.texture[s][0]) continue;
+        u8 AUX *dst = aux_ptr<u8>(e->textures) + (u32)(s - 1) * TEXTURE_BYTES; // stored column-major
+        if (!load_pcx(e, scene_file, e->scene.texture[s], TEX, TEX, dst, TEX, 1, have_palette, err)) return false;
+    }
+    return true;
+}
+
+// The faces go to the frame segment, written through FS like the textures.
+bool load_faces(Engine *e, const char *scene_file, bool *have_palette, Text *err)
+{
+    plat::bind_aux(e->frame);
+    for (int f = 0; f < FACE_FRAMES; ++f) {
+        char name[] = "FACE1.PCX";
+        name[4] = (char)('1' + f);
+        u8 AUX *dst = aux_ptr<u8>(e->frame) + FACE_OFFSET + f * FACE_BYTES;
+        if (!load_pcx(e, scene_file, name, FACE_W, FACE_H, dst, 1, FACE_W, have_palette, err)) return false;
+    }
+    return true;
+}
+
 // A plan without the fill (no floorceil) leaves black, not old memory,
-// around the slices.  Here, built for speed: 16,000 dword stores at start-up
-// (at -Oz, in load.cpp, the start-up took 0.01 s longer).
+// around the slices.
 void clear_screen_buffer(Engine *e)
 {
     plat::bind_frame(e->frame);
     u32 FRAME *frame = frame_ptr<u32>(e->frame);
     for (u16 i = 0; i < SCREEN_BYTES / 4; ++i) frame[i] = 0;
+}
+
+// A scene with light (effects.h) gets the colormap after the faces.
+bool alloc_segments(Engine *e, Text *err)
+{
+    e->has_light = plan_for(e->scene.effects | e->room_for).light;
+    if (plat::far_alloc(sizeof(TrigTables), &e->trig) && plat::far_alloc(STYLES * TEXTURE_BYTES, &e->textures) &&
+        plat::far_alloc(e->has_light ? LIT_FRAME_SEGMENT_BYTES : FRAME_SEGMENT_BYTES, &e->frame))
+        return true;
+    return fail(err, "memory", "not enough free memory for the tables, textures and frame");
+}
+} // namespace
+
+ExitCode engine_load(Engine *e, const char *scene_file, Text *err)
+{
+    Text why;
+    if (!scene_load(scene_file, &e->scene, &why)) {
+        err->str("RAYCASTR: ").str(why.c_str());
+        return EXIT_DATA;
+    }
+    if (!alloc_segments(e, err)) return EXIT_MEMORY;
+    bool have_palette = false;
+    if (!load_textures(e, scene_file, &have_palette, err)) return EXIT_DATA;
+    if (plan_for(e->scene.effects).face && !load_faces(e, scene_file, &have_palette, err)) return EXIT_DATA;
+    if (!have_palette) {
+        fail(err, scene_file, "no texture gives a palette");
+        return EXIT_DATA;
+    }
+    e->flat_ready = false;
+    clear_screen_buffer(e);
+    engine_plan(e, e->scene.effects);
+    build_walls(e->scene.cells, &e->walls);
+    build_heights(&e->heights, HEIGHT_SCALE_DEFAULT);
+    plat::bind_aux(e->trig);
+    build_trig(aux_ptr<TrigTables>(e->trig));
+    e->pov = Pov{e->scene.start_x << 16, e->scene.start_y << 16, e->scene.start_angle};
+    return EXIT_OK;
+}
+
+// Each style's flat colour, counted over its texels: only a flat plan's
+// drawers use them, so a textured scene's start-up does not wait for them.
+static void make_flat_colours(Engine *e)
+{
+    plat::bind_aux(e->textures);
+    e->paint.flat[0] = 0; // void
+    for (int st = 1; st <= STYLES; ++st)
+        e->paint.flat[st] =
+            e->scene.texture[st][0] ? flat_color(aux_ptr<u8>(e->textures) + (u32)(st - 1) * TEXTURE_BYTES) : 0;
+    e->flat_ready = true;
+}
+
+bool engine_plan(Engine *e, u32 effects)
+{
+    DrawPlan plan = plan_for(effects);
+    if (plan.light && !e->has_light) return false;
+    if ((plan.walls == WallKind::FLAT || plan.walls == WallKind::FLAT_LIT) && !e->flat_ready) make_flat_colours(e);
+    Colormap kind = effects & FX_FOG ? Colormap::FOG : Colormap::DARKNESS;
+    if (plan.light && e->cmap != kind) {
+        plat::bind_frame(e->frame);
+        build_colormap(light_map(e->frame), e->palette, kind == Colormap::FOG);
+        e->cmap = kind;
+    }
+    e->plan = plan;
+    forget_fill(e); // the last plan may not have filled, or filled other rows
+    e->paint.textures = aux_ptr<u8>(e->textures);
+    e->paint.screen = frame_ptr<u8>(e->frame);
+    e->paint.cmap = light_map(e->frame);
+    plan_light(effects, &e->paint);
+    return true;
+}
+
+void engine_free(Engine *e)
+{
+    plat::far_free(&e->frame);
+    plat::far_free(&e->textures);
+    plat::far_free(&e->trig);
+    plat::far_free(&e->fine);
 }
 
 // t = now - *since, *since = now: one stage's share of the clock.
@@ -21,6 +150,19 @@ static u32 lap(u32 *since)
     u32 now = plat::clock(), t = now - *since;
     *since = now;
     return t;
+}
+
+bool engine_precision(Engine *e, Precision p, Text *err)
+{
+    e->precision = p;
+    if (p != Precision::FINE) return true;
+    if (!plat::far_alloc(sizeof(FineTables), &e->fine)) {
+        err->str("RAYCASTR: memory: not enough free memory for the /P:fine tables");
+        return false;
+    }
+    plat::bind_aux(e->fine);
+    build_fine(aux_ptr<FineTables>(e->fine));
+    return true;
 }
 
 // The seed's GenView: the precision variant's rays for every column.
@@ -60,6 +202,16 @@ static void draw_frame(Engine *e, u32 *t)
     e->times.fill += lap(t);
     e->routines->wall(e->plan.walls)(&e->view, &e->heights, &e->paint);
     e->times.walls += lap(t);
+}
+
+void engine_overhead(Engine *e, bool on)
+{
+    if (on && !e->flat_ready) make_flat_colours(e);
+    if (!on && e->overhead) {
+        clear_screen_buffer(e); // the map covered the ScreenBuffer
+        forget_fill(e);
+    }
+    e->overhead = on;
 }
 
 // The map over the whole ScreenBuffer, presented whole; its time counts as
@@ -155,4 +307,44 @@ void present_screen(Engine *e)
     present_layout(aux_ptr<u8>(video));
     e->face_drawn = 0; // the layout covered it
     present_frame(e);
+}
+
+const char *save_screen_pcx(Engine *e, const char *name)
+{
+    PcxWriter pcx;
+    const char *why = pcx.create(name, SCREEN_W, SCREEN_H);
+    if (why) return why;
+    Far video = plat::video_mem();
+    plat::bind_aux(video);
+    const u8 AUX *v = aux_ptr<u8>(video);
+    u8 row[SCREEN_W];
+    for (int y = 0; y < SCREEN_H; ++y) {
+        for (int x = 0; x < SCREEN_W; ++x) row[x] = v[y * SCREEN_W + x];
+        pcx.row(row);
+    }
+    return pcx.finish(e->palette);
+}
+
+static void degrees(Text &t, i32 angle) { t.fixed((i64)angle * 100 / DEG, 2); }
+
+const char *write_view_text(const Engine *e, const char *name)
+{
+    Writer w;
+    if (w.create(name) < 0) return w.error_text();
+    Text t;
+    auto put = [&w](const Text &line) {
+        for (usize i = 0; i < line.size(); ++i) w.put((u8)line.c_str()[i]);
+    };
+    t.str("# pov ").num(e->pov.x >> 16).chr(' ').num(e->pov.y >> 16).chr(' ');
+    degrees(t, e->pov.angle);
+    put(t.nl());
+    for (int i = 0; i < VIEW_W; ++i) {
+        const Slice &c = e->view.slice[i];
+        t.clear();
+        t.num(i).chr(' ');
+        degrees(t, c.angle);
+        t.chr(' ').num(c.style).chr(' ').num(c.texcol).chr(' ').num(c.distance);
+        put(t.nl());
+    }
+    return w.close() ? nullptr : w.error_text();
 }

@@ -56,8 +56,6 @@ bool engine_plan(Engine *e, u32 effects);
 // in *err.
 ExitCode engine_load(Engine *e, const char *scene_path, Text *err);
 void engine_free(Engine *e);
-// The ScreenBuffer black (engine_load, the overhead map's end).
-void clear_screen_buffer(Engine *e);
 
 // /P: the precision variant's GenView, with the tables it needs (false:
 // no memory for them).
