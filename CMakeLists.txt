@@ -47,8 +47,10 @@ add_subdirectory(tools/accuracy)
 
 # ---- DOS -------------------------------------------------------------------
 include(cmake/dos.cmake)
-# Run once or between frames, built for size (cmake/dos.cmake COLD).
-set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/base/scene.cpp src/game/options.cpp src/game/report.cpp
+# Run once or between frames, built for size (cmake/dos.cmake COLD).  Not
+# src/base/scene.cpp: at -Os DEMO.SCN parses 30 ms sooner, a start-up's
+# worth for 336 bytes (docs/performance.md, Start-up).
+set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/game/options.cpp src/game/report.cpp
     src/engine/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/game/game.cpp src/game/replay.cpp
     src/render/effects.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)

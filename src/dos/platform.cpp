@@ -434,11 +434,16 @@ bool break_requested()
     return !input_is_open && ((bios8(BREAK_FLAG) & 0x80) || ctrl_c_typed());
 }
 
+// asm_pit_clock at timer_open: the PIT's count then is the time since the
+// BIOS's last tick, before the program began (up to 55 ms), not its own.
+static u32 clock_base;
+
 void timer_open()
 {
     if (timer_is_open) return;
     timer_ticks = 0;
     asm_timer_install();
+    clock_base = asm_pit_clock();
     timer_is_open = true;
 }
 
@@ -496,7 +501,7 @@ i32 mouse_motion()
     if (mouse_is_open) mouse_call(0x000B, &cx);
     return (i16)cx;
 }
-u32 clock() { return asm_pit_clock(); }
+u32 clock() { return asm_pit_clock() - clock_base; }
 
 // ---- the machine ------------------------------------------------------------
 // The classic probe: FNINIT clears a coprocessor's status word; without one
