@@ -50,7 +50,9 @@ function checkLog(label, log, solid) {
 }
 
 function checkMemory(label, lines) {
-  const start = /^Memory: (\d+)k$/.exec(lines[2] ?? ""), end = /^Memory at end: (\d+)k$/.exec(lines[7] ?? "");
+  // Found by name: the report's lines after Memory move as it gains some.
+  const find = (re) => lines.map((l) => re.exec(l)).find(Boolean);
+  const start = find(/^Memory: (\d+)k$/), end = find(/^Memory at end: (\d+)k$/);
   assert.ok(start && end && start[1] === end[1], `${label}: memory at start ${start?.[1]}k = at end ${end?.[1]}k`);
 }
 
