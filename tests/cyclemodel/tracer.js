@@ -4,7 +4,7 @@
 // present.  Counts, not times, and exact where the frame fixes them: the
 // demo maze is closed, so each of the view's VIEW_W columns (layout.json)
 // draws its slice with one far call into a compiled scaler
-// (asm/draw.asm: call far [ss:...], the frame's only far calls through SS);
+// (asm/draw.asm: call far [es:...], the frame's only far calls through ES);
 // exactly one frame mark.  Exit 77 (skipped) without dosbox-debug/tmux.
 //   node tracer.js RAYCASTR.EXE DATA_DIR RAYCASTR.EXE.map
 "use strict";
@@ -27,14 +27,14 @@ if (!haveDosboxDebug()) { console.log("dosbox-debug or tmux missing: skipped"); 
   const blit = s.forms.find((f) => /^movsd .*rep/.test(f.form));
   assert.ok(blit && blit.count >= 1, "the blit's rep movsd was traced");
   const columns = geometry(exe).view.w, count = (form) => s.forms.find((f) => f.form === form)?.count ?? 0;
-  assert.equal(count("call m 16 ss:"), columns, `one far call into a compiled scaler per column (${columns})`);
+  assert.equal(count("call m 16 es:"), columns, `one far call into a compiled scaler per column (${columns})`);
   assert.deepEqual(s.unknown, {}, "every form priced");
-  // Sampled (the whole walk's mode): frames 2, 4 and 6 whole, as the same
-  // frame traced alone gives it (frame 2 ends at frame 3's render_frame).
+  // Sampled (the whole walk's mode): frames 2, 4 and 6 whole, and frame 2
+  // as the same frame traced alone above gives it (its log starts one
+  // instruction in: render_frame's push).
   const sampled = await trace({ exe, data, args: "/BENCH", map, mode: "sample", skip: 2, every: 2, frames: 3, timeoutMs: 120000 });
   assert.deepEqual(sampled.frameList.map((f) => f.index), [2, 4, 6], "the sampled frames are 2, 4, 6");
-  const alone = await trace({ exe, data, args: "/BENCH", map, mode: "frames", skip: 4, frames: 1, timeoutMs: 120000 });
-  // The sampled frame's log starts one instruction in (render_frame's push).
-  assert.equal(sampled.frameList[1].instructions, alone.frameList[0].instructions - 1, "frame 4 sampled = frame 4 alone");
+  assert.equal(sampled.frameList[0].instructions, agg.frameList[0].instructions - 1, "frame 2 sampled = frame 2 alone");
+  for (const f of sampled.frameList) assert.ok(f.instructions > 10000, `sampled frame ${f.index} whole: ${f.instructions} instructions`);
   console.log("tracer: passed");
 })().catch((e) => { console.error(e.stack || e.message); process.exit(1); });
