@@ -37,3 +37,12 @@ inline T FRAME *frame_ptr(Far f)
 {
     return (T FRAME *)f.base;
 }
+
+// FAR_CODE puts a function in the far code segment (RAYCASTR.EXE's
+// .variants, src/dos/raycastr.ld), where calls among such functions are
+// near and nothing outside it may be called; on the host it does nothing.
+#if defined(RC_DOS)
+#define FAR_CODE __attribute__((section(".variants")))
+#else
+#define FAR_CODE
+#endif

@@ -1,13 +1,9 @@
 // fault.cpp -- see fault.h.
 #include "dos/fault.h"
+#include "seg.h"
 
 // RAYCASTR.EXE: fault_action and is_bound in the variants segment, with
 // asm/start.asm's dispatch that calls it near; they call nothing outside it.
-#if defined(RC_DOS)
-#define FAR_CODE __attribute__((section(".variants")))
-#else
-#define FAR_CODE
-#endif
 
 namespace {
 // BOUND (62h /r) after any prefixes: segment overrides, operand and

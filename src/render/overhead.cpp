@@ -1,13 +1,9 @@
 // overhead.cpp -- see overhead.h.
 #include "render/overhead.h"
+#include "seg.h"
 
 // RAYCASTR.EXE: every function here in the variants segment (overhead.h),
 // where calls among them are near; they call nothing outside it.
-#if defined(RC_DOS)
-#define FAR_CODE __attribute__((section(".variants")))
-#else
-#define FAR_CODE
-#endif
 
 namespace {
 // Palette indices of the map's colours.
