@@ -55,7 +55,7 @@ run() {
     cd "$BUILD" && SDL_AUDIODRIVER=dummy exec dosbox -conf "$ROOT/dosbox.conf"
   fi
   exec node "$HARNESS/bin/raycastr-run.js" --exe "$BUILD/RAYCASTR.EXE" --data "$BUILD/data" \
-    --keys "[{\"waitVideo\":\"640x400\"},{\"wait\":3000},{\"shot\":\"$BUILD/last-frame.png\"},{\"hold\":\"ESC\",\"ms\":150}]"
+    --keys "[{\"waitDrawn\":true},{\"waitFaces\":2},{\"shot\":\"$BUILD/last-frame.png\"},{\"tap\":\"ESC\"}]"
 }
 
 # The page needs only RAYCASTR.EXE and the web target; PORT picks the port.

@@ -1,17 +1,17 @@
 // boot.js -- DOSBox-X: RAYCASTR.EXE runs in mode 13h until ESC reaches its
 // int 9 handler, then prints the report, exits 0 and the shell carries on in
 // text mode.  Cycles stay at 3000 because the report's f/s is checked.  ESC
-// waits for mode 13h: the handler is installed only after start-up work.
+// follows the first frame: the handler is installed only after start-up work.
 // ctest: timeout 60
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths, checkReport } = require("./common");
+const { harness, paths, checkReport, DRAWN, RUNNING } = require("./common");
 
 test("boot", async () => {
   const r = await harness.run({
     ...paths(), cycles: "fixed 3000", timeoutMs: 50000, finalShot: true,
-    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { shot: "running" }, { hold: "ESC", ms: 150 }],
+    keys: [DRAWN, RUNNING, { shot: "running" }, { tap: "ESC" }],
   });
   const [running, final] = r.shots;
   assert.ok(running.width === 640 && running.height === 400, `mode 13h while running (${running.width}x${running.height})`);

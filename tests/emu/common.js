@@ -35,6 +35,16 @@ function positionLine(lines) {
   return lines.find((l) => l.startsWith("Position: ")) ?? "";
 }
 
+// Key steps shared by the tests (tools/harness/lib/keys.js).  The program
+// hooks int 9 (and flushes the BIOS key buffer) and opens the mouse before
+// it shows its first frame: a key sent before that frame may be lost.
+const DRAWN = { waitDrawn: true, why: "keys for the program follow its first frame (int 9 hooked)" };
+// A count to report needs frames and timer ticks: two face frames are 18.
+const RUNNING = { waitFaces: 2, why: "the report's Frames and Ticks need the program to have run" };
+// DOSBox-X's last picture can lag the console: the final screenshot waits
+// for two more pictures after the batch's end (text mode's cursor blinks).
+const SETTLE = [{ waitFor: "@@END@@" }, { waitFrames: 2, why: "the final screenshot shows the screen after the batch's end" }];
+
 // BIOS timer: 1193182 / 65536 ticks per second.
 const TICKS_PER_SECOND = 18.2065;
 
@@ -57,4 +67,4 @@ function checkReport(lines, { frames } = {}) {
   assert.ok(r.memory >= 220 && r.memory <= 640, `Memory ${r.memory}k within 220k..640k`);
 }
 
-module.exports = { harness, paths, checkReport, parseReport, positionLine, TICKS_PER_SECOND };
+module.exports = { harness, paths, checkReport, parseReport, positionLine, TICKS_PER_SECOND, DRAWN, RUNNING, SETTLE };

@@ -16,8 +16,8 @@
 //           map_demo_corner.pcx (raycastr-host /MAP:) pixel for pixel, the
 //           face box aside (it animates); Tab again: the 3-D view,
 //           demo_corner.pcx
-// Key holds are host milliseconds, so the tests ask for directions and
-// ratios, never for distances a given hold must reach.
+// A key is held until the view changed a number of times (frames that
+// moved), so the tests ask for directions and ratios, never for distances.
 // ctest: timeout 400
 "use strict";
 const { test } = require("node:test");
@@ -26,7 +26,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths, checkReport } = require("./common");
+const { harness, paths, checkReport, DRAWN, RUNNING } = require("./common");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { diffImage } = require("../../tools/harness/lib/diffpage");
 
@@ -71,7 +71,7 @@ async function play(name, scene, pov, keys) {
   const r = await harness.run({
     ...paths(), args: `DATA\\${scene} /POV:${pov} /RECORD:R.RCR /LOG:L.LOG`, cycles: "fixed 20000",
     timeoutMs: 90000, readFiles: ["R.RCR", "L.LOG"],
-    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, ...keys, { wait: 500 }, { hold: "ESC", ms: 150 }],
+    keys: [DRAWN, RUNNING, ...keys, { tap: "ESC" }],
   });
   checkReport(r.lines);
   assert.equal(r.errorlevel, 0, `${name}: errorlevel`);
@@ -89,10 +89,14 @@ function steps(run, start) {
   });
 }
 
+// A picture after the one that changed: the screen holds a whole frame.
+const STEADY = { waitFaces: 1, why: "a later frame, the change drawn whole" };
+
 test("controls", async (t) => {
   await t.test("strafe", async () => {
     const run = await play("strafe", "DEMO.SCN", "1216,640,0", [
-      { press: "LALT" }, { hold: "RIGHT", ms: 800 }, { release: "LALT" }, { wait: 300 }, { hold: ",", ms: 400 }]);
+      { press: "LALT" }, { hold: "RIGHT", views: 6, why: "Alt+RIGHT strafed" }, { release: "LALT" },
+      { hold: ",", views: 4, why: ", strafed" }]);
     const s = steps(run, { x: 1216, y: 640 });
     const right = s.filter((f) => f.held === IN.STRAFE_R), left = s.filter((f) => f.held === IN.STRAFE_L);
     assert.ok(right.some((f) => f.ticks) && left.some((f) => f.ticks), "Alt+RIGHT and , were recorded as strafes");
@@ -102,7 +106,8 @@ test("controls", async (t) => {
   });
   await t.test("run", async () => {
     const run = await play("run", "DEMO.SCN", "224,288,0", [
-      { hold: "UP", ms: 500 }, { press: "LSHIFT" }, { hold: "UP", ms: 500 }, { release: "LSHIFT" }]);
+      { hold: "UP", views: 4, why: "UP walked" }, { press: "LSHIFT" }, { hold: "UP", views: 4, why: "Shift+UP ran" },
+      { release: "LSHIFT" }]);
     const s = steps(run, { x: 224, y: 288 });
     const walk = s.filter((f) => f.held === IN.UP), fast = s.filter((f) => f.held === (IN.UP | IN.RUN));
     assert.ok(walk.some((f) => f.ticks) && fast.some((f) => f.ticks), "UP and Shift+UP were recorded");
@@ -110,15 +115,19 @@ test("controls", async (t) => {
     assert.ok(fast.every((f) => f.dx === 20 * f.ticks), "Shift+UP: 20 units a tick");
   });
   await t.test("mouse", async () => {
-    const run = await play("mouse", "DEMO.SCN", "224,288,0", [{ mouse: [60, 0] }, { wait: 400 }, { mouse: [60, 0] }]);
+    const run = await play("mouse", "DEMO.SCN", "224,288,0", [{ mouse: [60, 0] },
+      { waitViews: 1, why: "the mouse turned the view" }, { mouse: [60, 0] }, { waitViews: 1, why: "it turned again" }]);
     const turned = run.frames.reduce((a, f) => a + f.turn, 0);
     assert.ok(turned > 0, `the mouse's motion was recorded as a right turn (${turned} units)`);
     assert.ok(run.frames.every((f) => f.held === 0), "no key held");
     assert.equal(run.log.at(-1).deg, (turned % 1440) / 4, "the view turned by the recorded units");
   });
   await t.test("pause", async () => {
+    // Host time: a paused program draws nothing and the emulator shows no
+    // clock of its own (tools/harness/lib/picture.js), so nothing can be
+    // waited for until the key that ends the pause.
     const run = await play("pause", "DEMO.SCN", "224,288,0", [
-      { hold: "PAUSE", ms: 100 }, { wait: 300 }, { mouse: [80, 0] }, { wait: 1500 }, { hold: "SPACE", ms: 100 }]);
+      { tap: "PAUSE" }, { wait: 300 }, { mouse: [80, 0] }, { wait: 1500 }, { tap: "SPACE" }]);
     assert.ok(run.log.every((p) => p.deg === 0), "the mouse moved while paused: no turn");
     const m = /^Paused: (\d+) ticks, not in Ticks$/.exec(run.lines.find((l) => l.startsWith("Paused")) ?? "");
     assert.ok(m && +m[1] >= 5, `the report's Paused line: ${m && m[0]}`);
@@ -128,7 +137,9 @@ test("controls", async (t) => {
   });
   await t.test("edge", async () => {
     const run = await play("edge", "HARD.SCN", "3900,2590,0", [
-      { hold: "UP", ms: 2500 }, { hold: "LEFT", ms: 400 }, { hold: "UP", ms: 1500 }]);
+      { hold: "UP", faces: 4, why: "27 ticks or more: 186 units to the edge and stopped there" },
+      { hold: "LEFT", views: 6, why: "LEFT turned toward north" },
+      { hold: "UP", faces: 3, why: "18 ticks or more sliding along the edge" }]);
     const atEdge = run.log.findIndex((p) => p.deg !== 0);
     assert.ok(atEdge > 0 && run.log[atEdge - 1].x >= 4086, `east to the edge: x ${run.log[atEdge - 1]?.x}`);
     const end = run.log.at(-1);
@@ -138,8 +149,8 @@ test("controls", async (t) => {
   await t.test("map", async () => {
     const r = await harness.run({
       ...paths(), args: "/POV:1088,768,45", cycles: "fixed 20000", timeoutMs: 60000,
-      keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { hold: "TAB", ms: 100 }, { wait: 600 }, { shot: "map" },
-        { hold: "TAB", ms: 100 }, { wait: 600 }, { shot: "view" }, { hold: "ESC", ms: 150 }],
+      keys: [DRAWN, { tap: "TAB" }, { waitViews: 1, why: "Tab showed the map" }, STEADY, { shot: "map" },
+        { tap: "TAB" }, { waitViews: 1, why: "Tab showed the view" }, STEADY, { shot: "view" }, { tap: "ESC" }],
     });
     checkReport(r.lines);
     for (const [shot, name] of [[r.shots[0], "map_demo_corner"], [r.shots[1], "demo_corner"]]) {

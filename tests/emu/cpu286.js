@@ -7,7 +7,7 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths } = require("./common");
+const { harness, paths, SETTLE } = require("./common");
 
 // Share of blue pixels in the upper half of a 720x400 text screen.
 function blueShare({ data, width }) {
@@ -17,9 +17,6 @@ function blueShare({ data, width }) {
   return blue / all;
 }
 
-// The final screenshot waits a second after the batch's end: on a loaded
-// machine DOSBox-X's last frame can lag the text screen (once seen: 0 % blue).
-const SETTLE = [{ waitFor: "@@END@@" }, { wait: 1000 }];
 
 test("cpu286", async () => {
   const r = await harness.run({

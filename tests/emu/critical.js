@@ -16,7 +16,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths } = require("./common");
+const { harness, paths, SETTLE } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
 const { attack } = require("./observed");
@@ -27,9 +27,6 @@ function critCom() {
   return fs.readFileSync(out);
 }
 
-// DOSBox-X reports the text screen's size only once it draws a frame of it:
-// the final screenshot waits 300 ms after the batch's end.
-const SETTLE = [{ waitFor: "@@END@@" }, { wait: 300 }];
 
 const CASES = [
   { code: 0, why: "disk write-protected" },

@@ -7,10 +7,12 @@
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const { keyAfter } = require("./refusal");
+const { DRAWN } = require("./common");
 
 const CTRL = 341, PAUSE = 284, C = 67;     // GLFW codes
-const chord = (key) => [{ waitVideo: "640x400" }, { wait: 1000 }, { press: CTRL }, { wait: 100 },
-  { press: key }, { wait: 150 }, { release: key }, { release: CTRL }];
+// Held until the program's message shows the break was seen.
+const chord = (key) => [DRAWN, { press: CTRL },
+  { hold: key, shows: "stopped by Ctrl-Break", why: "Ctrl and the key reached the program's int 9" }, { release: CTRL }];
 
 test("ctrlbreak", async (t) => {
   for (const [label, key] of [["Ctrl-Break", PAUSE], ["Ctrl-C", C]])

@@ -17,7 +17,8 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync, spawn, spawnSync } = require("child_process");
-const { harness, checkReport, positionLine } = require("./common");
+const { harness, checkReport, positionLine, DRAWN, RUNNING } = require("./common");
+const { geometry } = require("../../tools/harness/lib/layout");
 
 const [zip, dataDir, host] = process.argv.slice(2);
 const ROOT = path.resolve(__dirname, "../..");
@@ -127,7 +128,7 @@ test("dist", async (t) => {
     await t.test("runs unzipped", async () => {
       const r = await harness.run({
         drive: top, exe: "RAYCASTR.EXE", cycles: "fixed 20000", timeoutMs: 60000,
-        keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { hold: "ESC", ms: 150 }],
+        layout: geometry(path.join(path.dirname(host), "RAYCASTR.EXE")), keys: [DRAWN, RUNNING, { tap: "ESC" }],
       });
       checkReport(r.lines);
       assert.equal(positionLine(r.lines), "Position: 224 288 0.00", `DEMO.SCN's start position: ${positionLine(r.lines)}`);

@@ -11,16 +11,21 @@ const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
 const { geometry } = require("../../tools/harness/lib/layout");
-const { harness, paths, positionLine } = require("./common");
+const { harness, paths, positionLine, DRAWN } = require("./common");
 const { inBox } = require("../../tools/harness/lib/screen");
 
 const ROOT = path.join(__dirname, "../..");
 
+// DOSBox-X takes F12 for its own shortcuts (F12+F, F12+C) and gives it to
+// the machine when it is released alone, not when the press and release
+// come in one go: the release waits for a picture after the press.
+const f12 = (file) => [{ press: "F12" }, { waitFrames: 1, why: "DOSBox-X saw F12 down" }, { release: "F12" },
+  { waitFile: file, why: `F12 saved the screen as ${file}` }];
+
 test("f12", async (t) => {
   const r = await harness.run({
     ...paths(), cycles: "fixed 20000", timeoutMs: 60000, readFiles: ["RAYSH000.PCX", "RAYSH001.PCX"],
-    keys: [{ waitVideo: "640x400" }, { wait: 1000 }, { hold: "F12", ms: 100 }, { wait: 500 },
-      { hold: "F12", ms: 100 }, { wait: 500 }, { hold: "ESC", ms: 150 }],
+    keys: [DRAWN, ...f12("RAYSH000.PCX"), ...f12("RAYSH001.PCX"), { tap: "ESC" }],
   });
   assert.equal(r.errorlevel, 0, `errorlevel ${r.errorlevel} = 0`);
   const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));

@@ -17,7 +17,7 @@
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const fs = require("fs");
-const { harness } = require("./common");
+const { harness, DRAWN } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { KEY_COM } = require("./refusal");
 const { attack } = require("./observed");
@@ -52,7 +52,7 @@ const FAULTS = [
   // raises as int 0Dh and DOSBox 0.74 does not (it wraps and runs on)
   { what: "segment overrun (int 0Dh)", at: FRAME, code: [0xa1, 0xff, 0xff], ip: [0], only074: false },
   { what: "invalid opcode", label: "invalid opcode in int 9 (kb_isr)", at: "kb_isr", code: [0x0f, 0x0b], ip: [0],
-    keys: [{ waitVideo: "640x400" }, { hold: "SPACE", ms: 100 }] },
+    keys: [DRAWN, { tap: "SPACE" }] },
   { what: "invalid opcode", label: "invalid opcode in int 8 (timer_isr)", at: "timer_isr", code: [0x0f, 0x0b], ip: [0] },
 ];
 
@@ -73,7 +73,7 @@ test("fault", async (t) => {
       const r = await run(withProbe({ exe: EXE, data: DATA, args: "DATA\\FIG1.SCN", cycles: "fixed 50000",
         timeoutMs: 60000, finalShot: true,
         files: [{ path: "RAYCASTR.EXE", contents: patched }, { path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
-        keys: [...(f.keys ?? []), { waitFor: "KEY?" }, { hold: "K", ms: 100 }] }))
+        keys: [...(f.keys ?? []), { waitFor: "KEY?", why: "KEY.COM runs after the fault's exit" }, { tap: "K" }] }))
         .catch((e) => assert.fail(`${label}: no end (${e.message.split("\n")[0]})`));
       assert.ok(r.lines.length === 1 && re.test(r.lines[0]), `${label}: one line /${re.source}/: ${JSON.stringify(r.lines)}`);
       assert.equal(r.errorlevel, 6, `${label}: errorlevel ${r.errorlevel} = 6`);

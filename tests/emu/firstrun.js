@@ -35,10 +35,11 @@ test("firstrun", async () => {
   const fpu = await harness.run({ ...base, args: "/P:float /FRAMES:2" });
   check(fpu.errorlevel === 0, `with the FPU /P:float runs: ${fpu.errorlevel}`);
 
-  // A POV inside a wall: the program exits in text mode; waitVideo must end.
-  const wall = await harness.run({ ...base, args: "/POV:0,0,0", timeoutMs: 30000,
-    keys: [{ waitVideo: "640x400" }, { hold: "ESC", ms: 100 }] });
-  check(wall.errorlevel === 1 && /inside a wall/.test(wall.lines[0] ?? ""), `waitVideo ends with the program: ${JSON.stringify(wall.lines)}`);
+  // A POV inside a wall: the program exits in text mode; waitVideo and
+  // waitDrawn must end.
+  const wall = await harness.run({ ...base, args: "/POV:0,0,0", timeoutMs: 60000,
+    keys: [{ waitVideo: "640x400" }, { waitDrawn: true }, { tap: "ESC" }] });
+  check(wall.errorlevel === 1 && /inside a wall/.test(wall.lines[0] ?? ""), `waitVideo and waitDrawn end with the program: ${JSON.stringify(wall.lines)}`);
 
   for (const k of ["PLUS", "+", "-", "MINUS", "EQUAL", "KP_PLUS", "KP_MINUS", "KP_5", "kp_enter"])
     check(Number.isInteger(keys.keyCode(k)), `key name ${k} -> ${keys.keyCode(k)}`);

@@ -9,7 +9,7 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths } = require("./common");
+const { harness, paths, DRAWN } = require("./common");
 const { dataFile, expectRefusal, keyAfter } = require("./refusal");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
@@ -49,7 +49,11 @@ const CASES = [
 ];
 
 const CTRL = 341, SHIFT = 340, PAUSE = 284, C = 67;     // GLFW codes
-const chord = (key) => [{ press: CTRL }, { wait: 60 }, { press: key }, { wait: 100 }, { release: key }, { release: CTRL }];
+// Held until the program's message shows the break was seen (the emulated
+// keyboard repeats a key its int 9 was not there yet to see).
+const chord = (key, why) => [{ press: CTRL }, { hold: key, shows: "stopped by Ctrl-Break", why }, { release: CTRL }];
+// The title line is printed before the scene loads, its scene name after.
+const LOADING = { waitFor: "RAYCASTR 1.0: DATA\\DEMO.SCN", why: "the program started loading" };
 
 test("hostile", async () => {
   const check = (ok, msg) => assert.ok(ok, msg);
@@ -107,26 +111,26 @@ test("hostile", async () => {
   for (const [label, key] of [["Ctrl-C", C], ["Ctrl-Break", PAUSE]])
     await attack(`${label} while loading (1000 cycles)`, "DATA\\DEMO.SCN /FRAMES:50", async (run) => {
       const r = await run(withProbe({ ...paths(), args: "DATA\\DEMO.SCN /FRAMES:50", cycles: "fixed 1000", timeoutMs: 60000,
-        keys: [{ wait: 400 }, ...chord(key)] }));
+        keys: [LOADING, ...chord(key, "the break was seen while loading")] }));
       check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
         `${label} while loading: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
       checkProbe(check, `${label} while loading`, r, { state: false });
     });
   await attack("Ctrl-C during /SELFTEST", "DATA\\FIG1.SCN /SELFTEST", async (run) => {
     const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SELFTEST", cycles: "fixed 20000", timeoutMs: 60000,
-      keys: [{ waitVideo: "640x400" }, { wait: 300 }, ...chord(C)] }));
+      keys: [{ waitVideo: "640x400" }, ...chord(C, "the self-test's int 9 saw Ctrl-C")] }));
     check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
       `Ctrl-C during /SELFTEST: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
     checkProbe(check, "Ctrl-C during /SELFTEST", r, { state: false });   // Ctrl may still be held as it ends
   });
 
   // Keys typed while loading do not reach the next program.
-  await keyAfter("D typed while loading", "DATA\\DEMO.SCN /FRAMES:30", 0, [{ hold: "D", ms: 60 }]);
+  await keyAfter("D typed while loading", "DATA\\DEMO.SCN /FRAMES:30", 0, [LOADING, { tap: "D" }]);
 
   // A Shift held when RAYCASTR starts and released while it runs is up after it.
   await attack("Shift held at the start", "DATA\\FIG1.SCN", async (run) => {
     const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN", cycles: "fixed 50000", timeoutMs: 30000,
-      keys: [{ press: SHIFT }, { waitVideo: "640x400" }, { wait: 500 }, { release: SHIFT }, { wait: 200 }, { hold: "ESC", ms: 150 }] }));
+      keys: [{ press: SHIFT }, DRAWN, { release: SHIFT }, { tap: "ESC" }] }));
     check(r.errorlevel === 0, `Shift held at the start: errorlevel ${r.errorlevel}`);
     checkProbe(check, "Shift held at the start", r);
   });

@@ -6,10 +6,8 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths } = require("./common");
+const { harness, paths, SETTLE } = require("./common");
 
-// The final screenshot waits a second after the batch's end (cpu286.js).
-const SETTLE = [{ waitFor: "@@END@@" }, { wait: 1000 }];
 
 // Share of lit pixels in the top 40 % of the screen (the banner's text).
 function litShare({ data, width, height }) {

@@ -13,7 +13,7 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths, checkReport, positionLine } = require("./common");
+const { harness, paths, checkReport, positionLine, DRAWN, RUNNING } = require("./common");
 
 const PRESSES = 200;
 
@@ -21,8 +21,7 @@ test("pausekey", async (t) => {
   await t.test("RIGHT after Pause", async () => {
     const r = await harness.run({
       ...paths(), args: "/POV:224,288,0", cycles: "fixed 20000", timeoutMs: 60000,
-      keys: [{ waitVideo: "640x400" }, { wait: 500 }, { hold: "PAUSE", ms: 100 }, { wait: 300 },
-        { hold: "RIGHT", ms: 600 }, { wait: 300 }, { hold: "ESC", ms: 150 }],
+      keys: [DRAWN, { tap: "PAUSE" }, { hold: "RIGHT", views: 3, why: "RIGHT after Pause turned the view" }, { tap: "ESC" }],
     });
     checkReport(r.lines);
     assert.equal(r.errorlevel, 0);
@@ -35,7 +34,14 @@ test("pausekey", async (t) => {
     const burst = Array.from({ length: PRESSES }, () => [{ press: "PAUSE" }, { release: "PAUSE" }]).flat();
     const r = await harness.run({
       ...paths(), args: "/POV:224,288,0", cycles: "fixed 1000", timeoutMs: 60000,
-      keys: [{ waitVideo: "640x400" }, { wait: 500 }, ...burst, { wait: 300 }, { hold: "ESC", ms: 150 }],
+      // The burst follows frames of the running program (before its first
+      // frame the keys reach the BIOS and are flushed).  ESC ends a pause
+      // only while it is down (the pause loop reads its state), so it is
+      // held, for host time on purpose: under the emulated keyboard's 500 ms
+      // typematic delay (a repeat would hide a dropped make code), which
+      // host time keeps, as the emulator at fixed cycles never runs ahead of
+      // real time; held until the run ended, it would repeat.
+      keys: [DRAWN, RUNNING, ...burst, { hold: "ESC", ms: 150 }],
     }).catch((e) => assert.fail(`the ESC after the burst was lost, the run never ended: ${e.message.split("\n")[0]}`));
     assert.equal(r.errorlevel, 0, `the ESC after the burst ended the run: errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
     checkReport(r.lines);

@@ -1,8 +1,11 @@
 // realkeys.js -- DOSBox 0.74 in a window on Xvfb: real X key events typed by
-// xdotool reach RAYCASTR's int 9 handler.  Holding Up moves the view east
-// from the demo maze's start (224,288 facing 0.00); ESC ends the run and the
-// report's last line gives the position.  Without Xvfb or xdotool the test
-// is skipped (exit 77, CTest's SKIP_RETURN_CODE), never passed.
+// xdotool reach RAYCASTR's int 9 handler.  Up, pressed as the batch starts
+// the program and held until the program has ended by itself (/FRAMES:300),
+// moves the view east from the demo maze's start (224,288 facing 0.00); the
+// report gives the position.  The key is held from before int 9 is hooked
+// (the X server repeats it while held), so no wait guesses when the program
+// is ready.  Without Xvfb or xdotool the test is skipped (exit 77, CTest's
+// SKIP_RETURN_CODE), never passed.
 // ctest: timeout 400 skip77
 "use strict";
 const { test } = require("node:test");
@@ -18,13 +21,12 @@ if (missing.length) {
 }
 
 test("realkeys", async () => {
-  // The script starts when the batch runs the program and waits for the
-  // window to take mode 13h's size (set right before int 9 is hooked) and
-  // then for the first frames; the timeout is a safety net for a run that
-  // makes no progress, its message names the step waited for.
+  // The script starts when the batch runs the program; the timeout is a
+  // safety net for a run that makes no progress, its message names the
+  // step waited for.
   const r = await harness.run({
-    ...paths(), emulator: "dosbox074", cycles: "fixed 20000", timeoutMs: 300000,
-    keys: [{ waitVideo: "640x400" }, { wait: 500 }, { hold: "UP", ms: 1500 }, { wait: 300 }, { hold: "ESC", ms: 150 }],
+    ...paths(), emulator: "dosbox074", args: "/FRAMES:300", cycles: "fixed 20000", timeoutMs: 300000,
+    keys: [{ press: "UP" }, { waitFor: "@@EL=" }, { release: "UP" }],
   });
   checkReport(r.lines);
   const pos = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));

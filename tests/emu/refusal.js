@@ -47,7 +47,7 @@ function keyAfter(label, args, level, before = []) {
   return attack(label, args, async (run) => {
     const r = await run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true,
       files: [{ path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
-      keys: [...before, { waitFor: "KEY?" }, { hold: "K", ms: 100 }] });
+      keys: [...before, { waitFor: "KEY?", why: "KEY.COM runs after RAYCASTR" }, { tap: "K" }] });
     const shot = r.shots.at(-1);
     assert.equal(r.errorlevel, level, `${label}: errorlevel ${r.errorlevel} = ${level}`);
     assert.ok(harness.cleanText(r.raw).includes("GOT:k"), `${label}: a key typed afterwards reached int 16h`);

@@ -18,7 +18,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths } = require("./common");
+const { harness, paths, SETTLE } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy, ROOT_ENTRIES } = require("./fat12");
 const { attack } = require("./observed");
@@ -64,7 +64,7 @@ test("replace", async (t) => {
   for (const c of CASES)
     await t.test(c.label, () => attack(c.label, ARGS, async (run) => {
       const r = await run(withProbe({ ...paths(), args: ARGS, cycles: "fixed 50000", timeoutMs: 60000, finalShot: true,
-        keys: [{ waitFor: "@@END@@" }, { wait: 300 }],
+        keys: SETTLE,
         files: [{ path: "FLOP.IMG", contents: image(c) }, { path: "REFUSE.COM", contents: refuse }],
         before: ["IMGMOUNT A FLOP.IMG -t floppy", ...(c.refuse ? [`REFUSE.COM ${c.refuse}`] : [])],
         then: [...(c.refuse ? ["REFUSE.COM"] : []), "COPY A:\\EXIST.PCX C:\\AFTER.PCX", `COPY ${ASIDE} C:\\ASIDE.BIN`,

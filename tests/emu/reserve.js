@@ -21,9 +21,6 @@ const { attack } = require("./observed");
 
 const [RAYCASTR, RC320160, DATA] = process.argv.slice(2);
 const MEMORY = /^RAYCASTR: memory: not enough free memory/;
-// DOSBox-X reports the text screen's size only once it draws a frame of it:
-// the final screenshot waits 300 ms after the batch's end.
-const SETTLE = [{ waitFor: "@@END@@" }, { wait: 300 }];
 const memoryOf = (lines) => Number(/^Memory: (\d+)k$/.exec(lines.find((l) => l.startsWith("Memory:")) ?? "")?.[1] ?? -1);
 
 const once = (exe, kb) => attack(`${path.basename(exe)} /RESERVE:${kb}`, `/RESERVE:${kb} /FRAMES:3`, async (run) => {

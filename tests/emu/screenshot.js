@@ -12,7 +12,7 @@ const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const fs = require("fs");
 const path = require("path");
-const { harness, paths } = require("./common");
+const { harness, paths, DRAWN } = require("./common");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { writeDiffPage, diffImage } = require("../../tools/harness/lib/diffpage");
 const { geometry } = require("../../tools/harness/lib/layout");
@@ -25,7 +25,8 @@ test("screenshot", async () => {
   const out = process.argv[4] ?? path.join(ROOT, "build/screen-diff");
   const r = await harness.run({
     ...paths(), cycles: "fixed 20000", timeoutMs: 60000,
-    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { shot: "start" }, { hold: "ESC", ms: 150 }],
+    keys: [DRAWN, { waitFaces: 1, why: "a frame of the running program, the palette long set" }, { shot: "start" },
+      { tap: "ESC" }],
   });
   const want = screenOf(harness.decodePcx(fs.readFileSync(GOLDEN)));
   const got = r.shots[0];

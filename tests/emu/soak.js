@@ -11,7 +11,7 @@ const { test } = require("node:test");
 const assert = require("node:assert/strict");
 const fs = require("fs");
 const path = require("path");
-const { harness, paths, checkReport } = require("./common");
+const { harness, paths, checkReport, DRAWN } = require("./common");
 
 const TICKS = 10920;                       // 10 minutes at 18.2065 Hz
 
@@ -59,13 +59,16 @@ function checkMemory(label, lines) {
 const LIVE_KEYS = ["UP", "DOWN", "LEFT", "RIGHT", "EQUAL", "MINUS", "SPACE", "ENTER", "A", "Q", "Z", 340, 342, 258];
 
 function liveScript() {
-  const r = rng(64), steps = [{ waitVideo: "640x400" }];
+  // The holds and pauses are host time on purpose: random, and whatever
+  // the program made of them is checked through /RECORD and the host's
+  // replay, never from the script.
+  const r = rng(64), steps = [DRAWN];
   for (let i = 0; i < 120; i++) {
     const key = LIVE_KEYS[r(LIVE_KEYS.length)];
     steps.push(r(3) ? { hold: key, ms: 20 + r(400) } : { press: key }, { wait: r(80) });
     if (!("hold" in steps.at(-2))) steps.push({ release: steps.at(-2).press });
   }
-  return [...steps, { hold: "ESC", ms: 150 }];
+  return [...steps, { tap: "ESC" }];
 }
 
 test("soak", async (t) => {

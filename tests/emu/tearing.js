@@ -12,7 +12,7 @@ const path = require("path");
 const { execFileSync } = require("child_process");
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths } = require("./common");
+const { harness, paths, DRAWN } = require("./common");
 const { screenOf } = require("../../tools/harness/lib/screen");
 const { geometry } = require("../../tools/harness/lib/layout");
 
@@ -33,11 +33,13 @@ test("tearing", async () => {
   const check = (ok, msg) => assert.ok(ok, msg);
   const { exe, data } = paths();
   const host = path.join(path.dirname(path.resolve(exe)), "raycastr-host");
-  const burst = Array.from({ length: SHOTS }, (_, i) => [{ shot: `s${i}` }, { wait: 37 }]).flat();
+  // One screenshot after each new picture the emulator shows (a refresh of
+  // its VGA that changed): every one a screen as it was displayed.
+  const burst = Array.from({ length: SHOTS }, (_, i) => [{ shot: `s${i}` }, { waitFrames: 1, why: "the next picture while turning" }]).flat();
   const r = await harness.run({ exe, data, args: "/LOG:POV.TXT", cycles: "fixed 3000", timeoutMs: 200000,
     readFiles: ["POV.TXT"],
-    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { press: "RIGHT" }, { wait: 300 }, ...burst,
-      { release: "RIGHT" }, { hold: "ESC", ms: 150 }] });
+    keys: [DRAWN, { press: "RIGHT" }, { waitViews: 1, why: "RIGHT turned the view" }, ...burst,
+      { release: "RIGHT" }, { tap: "ESC" }] });
   check(r.errorlevel === 0, `errorlevel ${r.errorlevel}`);
   check(r.lines.includes("Retrace: waited"), "the report says every present waited for the beam");
   const povs = new Set(["224,288,0.00"]);   // DEMO.SCN's start: the first frame

@@ -11,7 +11,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths } = require("./common");
+const { harness, paths, DRAWN } = require("./common");
 
 function vecCom() {
   const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "vec-")), "VEC.COM");
@@ -21,9 +21,9 @@ function vecCom() {
 
 const CTRL = 341, PAUSE = 284;
 const CASES = [
-  { label: "ESC", args: "", level: 0, keys: [{ waitVideo: "640x400" }, { wait: 800 }, { hold: "ESC", ms: 150 }] },
-  { label: "Ctrl-Break", args: "", level: 5, keys: [{ waitVideo: "640x400" }, { wait: 800 }, { press: CTRL },
-    { wait: 100 }, { hold: PAUSE, ms: 150 }, { release: CTRL }] },
+  { label: "ESC", args: "", level: 0, keys: [DRAWN, { tap: "ESC" }] },
+  { label: "Ctrl-Break", args: "", level: 5, keys: [DRAWN, { press: CTRL },
+    { hold: PAUSE, shows: "stopped by Ctrl-Break", why: "Ctrl-Break reached the program's int 9" }, { release: CTRL }] },
   { label: "missing recording", args: "/PLAY:NOSUCH.RCR", level: 2, keys: [] },
   { label: "out of memory", args: "/RESERVE:600", level: 8, keys: [] },
 ];

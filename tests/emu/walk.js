@@ -19,7 +19,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths, checkReport, positionLine } = require("./common");
+const { harness, paths, checkReport, positionLine, DRAWN } = require("./common");
 const { screenOf, inBox } = require("../../tools/harness/lib/screen");
 const { diffImage } = require("../../tools/harness/lib/diffpage");
 
@@ -37,7 +37,8 @@ function hostScreen(exe, pos) {
 async function phase(name, pov, keys) {
   const r = await harness.run({
     ...paths(), args: `/POV:${pov}`, cycles: "fixed 20000", timeoutMs: 60000, finalShot: true,
-    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, ...keys, { wait: 600 }, { shot: "end" }, { hold: "ESC", ms: 150 }],
+    keys: [DRAWN, ...keys, { waitFaces: 1, why: "a frame after the key's release: the view at rest" }, { shot: "end" },
+      { tap: "ESC" }],
   });
   checkReport(r.lines);
   const m = /^Position: (\d+) (\d+) (\d+\.\d\d)$/.exec(positionLine(r.lines));
@@ -51,24 +52,25 @@ async function phase(name, pov, keys) {
   return pos;
 }
 
-// The keys are held for host milliseconds while the emulator paces itself
-// to real time, so a loaded machine walks fewer ticks: the distances asked
-// for are three ticks (30 units) of movement, enough to show the direction.
+// A key is held until the view changed N times (N frames that moved: at
+// least N ticks) or N face frames passed (9 ticks each, the game's clock);
+// the distances asked for are three ticks (30 units), enough to show the
+// direction, and the walls are reached in fewer ticks than held.
 test("walk", async (t) => {
   await t.test("forward", async () => {
-    const fwd = await phase("forward", "224,288,0", [{ hold: "UP", ms: 1500 }]);
+    const fwd = await phase("forward", "224,288,0", [{ hold: "UP", views: 6, why: "UP moved the view" }]);
     assert.ok(fwd.x >= 224 + 30 && fwd.y === 288 && fwd.deg === 0, `forward: east along the view to ${fwd.x},${fwd.y}`);
   });
   await t.test("turn", async () => {
-    const turn = await phase("turn", "224,288,0", [{ hold: "LEFT", ms: 600 }]);
+    const turn = await phase("turn", "224,288,0", [{ hold: "LEFT", views: 6, why: "LEFT turned the view" }]);
     assert.ok(turn.deg > 270 && turn.deg < 360 && turn.x === 224, `turn: left, toward north, to ${turn.deg} degrees`);
   });
   await t.test("blocked", async () => {
-    const stop = await phase("blocked", "224,288,180", [{ hold: "UP", ms: 2500 }]);
+    const stop = await phase("blocked", "224,288,180", [{ hold: "UP", faces: 3, why: "18 ticks: the wall is 5 away" }]);
     assert.ok(stop.x >= 128 + 38 && stop.x <= 128 + 58 && stop.y === 288, `blocked: stopped at x ${stop.x}, 38..58 from the wall`);
   });
   await t.test("slide", async () => {
-    const slide = await phase("slide", "224,288,160", [{ hold: "UP", ms: 2500 }]);
+    const slide = await phase("slide", "224,288,160", [{ hold: "UP", faces: 5, why: "36 ticks into the wall" }]);
     assert.ok(slide.y >= 288 + 30 && slide.x < 224, `slide: along the wall, south to ${slide.x},${slide.y}`);
   });
 });

@@ -9,10 +9,12 @@ const cli = require("../lib/cli");
 
 const USAGE = `usage: node tools/harness/bin/raycastr-run.js --exe RAYCASTR.EXE [--data DIR] [--args "/FRAMES:30"]
   [--emulator dosbox-x|dosbox074] [--cputype 386] [--cycles "fixed 3000"]
-  [--keys script.json | --keys '[{"wait":2000},{"hold":"ESC"}]']
+  [--keys script.json | --keys '[{"waitDrawn":true},{"waitFaces":2},{"tap":"ESC"}]']
   [--shot final.png] [--get NAME[=HOSTFILE]]... [--timeout SECONDS] [--quiet]
-Key script steps: press/release/hold (+ms)/wait/waitFor (+timeout)/shot; a
-shot step's name is the PNG file it is saved to.  --get SHOT.PCX=out.png
+Key script steps (tools/harness/lib/keys.js, docs/harness.md): press/release/
+tap/hold (+views/faces/shows/ms)/waitFor/waitFile/waitVideo/waitDrawn/
+waitViews/waitFaces/waitFrames/wait/shot/mouse; a shot step's name is the PNG
+file it is saved to.  --get SHOT.PCX=out.png
 converts a PCX to PNG.  Exits 0 when the run completed (whatever errorlevel).`;
 
 function options() {

@@ -4,8 +4,10 @@
 const path = require("path");
 const { makeBatch, cleanText, parseConsole, MARK_RUN, MARK_END } = require("./batch");
 const { driveFor } = require("./files");
-const { keyCode, checkScript } = require("./keys");
+const { keyCode, checkScript, WAIT_BOUND_MS } = require("./keys");
 const { dosboxConf } = require("./dosboxconf");
+const { Picture } = require("./picture");
+const { geometry } = require("./layout");
 
 let emulators = null;
 function loadEmulators() {
@@ -72,10 +74,10 @@ async function runOnce(opts, live) {
     { dosboxConf: dosboxConf({ cputype, cycles, machine, fpu, autoexec: ["mount c .", "c:", "RUN.BAT"] }), jsdosConf: { version: "8.4.2" } },
   ]);
   live.ci = ci;
-  const run = new Session(ci, opts.onOutput);
+  const run = new Session(ci, opts.onOutput, () => opts.layout ?? geometry(exe));
   try {
     const played = run.started.then(() => run.play(keys));
-    await withTimeout(played.then(() => run.ended), timeoutMs, () => run.partial());
+    await withTimeout(played.then(() => run.ended), timeoutMs, () => run.where());
     const result = { emulator: "dosbox-x", ...parseConsole(run.raw), raw: run.raw,
       shots: run.shots, frameSizes: run.frameSizes, files: {} };
     if (finalShot) result.shots.push(await run.shot("final"));
@@ -89,8 +91,10 @@ async function runOnce(opts, live) {
 
 // One emulator instance: its console so far, screenshots, video sizes seen.
 class Session {
-  constructor(ci, onOutput) {
+  constructor(ci, onOutput, layout) {
     this.ci = ci;
+    this.picture = new Picture(ci, layout);
+    this.progress = [];
     this.raw = "";
     this.shots = [];
     this.frameSizes = [];
@@ -103,10 +107,15 @@ class Session {
       const pending = [];
       for (const w of this.waiters) (this.seen(w.text) ? w.resolve() : pending.push(w));
       this.waiters = pending;
+      this.advanced();
+    });
+    ci.events().onFrame((rgb) => {
+      this.picture.frame(rgb);
+      this.advanced();
     });
     ci.events().onFrameSize((w, h) => {
       this.frameSizes.push([w, h]);
-      if (this.onVideo) this.onVideo(`${w}x${h}`);
+      this.advanced();
     });
   }
 
@@ -124,37 +133,106 @@ class Session {
 
   async play(script) {
     for (const s of script) {
+      this.step = s;
       if ("press" in s) this.ci.sendKeyEvent(keyCode(s.press), true);
       else if ("release" in s) this.ci.sendKeyEvent(keyCode(s.release), false);
-      else if ("hold" in s) await this.hold(keyCode(s.hold), s.ms ?? 100);
+      else if ("tap" in s) this.tap(keyCode(s.tap));
+      else if ("hold" in s) await this.hold(s);
       else if ("wait" in s) await sleep(s.wait);
-      else if ("waitFor" in s) await this.waitStep(s);
-      else if ("waitVideo" in s) await this.waitVideo(s.waitVideo);
+      else if ("waitFor" in s) await this.until(s, `"${s.waitFor}" in the console`, () => this.seen(s.waitFor));
+      else if ("waitVideo" in s) await this.waitVideo(s);
       else if ("waitFile" in s) await this.waitFile(s);
+      else if ("waitDrawn" in s) await this.until(s, "the first frame in the view", () => this.picture.drawn || this.exited());
+      else if ("waitViews" in s) await this.views(s, s.waitViews);
+      else if ("waitFaces" in s) await this.faces(s, s.waitFaces);
+      else if ("waitFrames" in s) await this.frames(s, s.waitFrames);
       else if ("mouse" in s) this.ci.sendMouseRelativeMotion(s.mouse[0], s.mouse[1]);
       else this.shots.push(await this.shot(s.shot));
     }
+    this.step = null;
   }
 
-  async hold(code, ms) {
+  // Make then break: the emulator's keyboard queue keeps their order, so
+  // the program's int 9 sees both however slowly the emulator runs.
+  tap(code) {
     this.ci.sendKeyEvent(code, true);
-    await sleep(ms);
     this.ci.sendKeyEvent(code, false);
   }
 
-  waitStep({ waitFor, timeout }) {
-    const seen = new Promise((resolve) => this.waitFor(waitFor, resolve));
-    if (!timeout) return seen;
-    return withTimeout(seen, timeout, () => `"${waitFor}" did not appear`);
+  // Held until the program showed it took effect: `views` changed pictures
+  // in the view box, `faces` face frames (the face follows the game's
+  // timer ticks: emulated time), or `shows` text in the console (a key the
+  // program may first miss is repeated by the emulated keyboard's
+  // typematic); `ms` is host time and only for keys whose effect does not
+  // depend on how long they are held.
+  async hold(s) {
+    const code = keyCode(s.hold);
+    this.ci.sendKeyEvent(code, true);
+    try {
+      if ("shows" in s) await this.until(s, `"${s.shows}" in the console`, () => this.seen(s.shows));
+      else if ("views" in s) await this.views(s, s.views);
+      else if ("faces" in s) await this.faces(s, s.faces);
+      else await sleep(s.ms ?? 100);
+    } finally {
+      this.ci.sendKeyEvent(code, false);
+    }
   }
 
-  // Resolves once the program has written the file (polled every 100 ms).
-  async waitFile({ waitFile, timeout }) {
-    const until = Date.now() + (timeout ?? 60000);
-    for (;;) {
-      try { await readBack(this.ci, waitFile); return; } catch { /* not yet */ }
-      if (Date.now() > until) throw new Error(`${waitFile} did not appear`);
-      await sleep(100);
+  views(s, n) {
+    const from = this.picture.views;
+    return this.until(s, `${n} changed pictures in the view`, () => this.picture.views - from >= n,
+      () => `${this.picture.views - from} so far`);
+  }
+
+  faces(s, n) {
+    const from = this.picture.faces;
+    return this.until(s, `${n} face frames (the game's ticks)`, () => this.picture.faces - from >= n,
+      () => `${this.picture.faces - from} so far`);
+  }
+
+  frames(s, n) {
+    const from = this.picture.frames;
+    return this.until(s, `${n} new pictures from the emulator`, () => this.picture.frames - from >= n,
+      () => `${this.picture.frames - from} so far`);
+  }
+
+  // Resolves once ok() holds, tested whenever the emulator made progress
+  // (console output, a new picture) and every 100 ms (files).  The bound
+  // (s.within, WAIT_BOUND_MS by default) is no guess at the emulator's
+  // speed, only an end to a wait that would hang: its error says what the
+  // step waited for, why (s.why), and what had been seen.
+  until(s, what, ok, seen = () => "") {
+    if (ok()) return Promise.resolve();
+    const bound = s.within ?? WAIT_BOUND_MS;
+    return new Promise((resolve, reject) => {
+      const w = { ok, resolve: () => { clearInterval(w.poll); clearTimeout(w.timer); resolve(); } };
+      w.poll = setInterval(() => this.advanced(), 100);
+      w.timer = setTimeout(() => {
+        clearInterval(w.poll);
+        this.progress = this.progress.filter((x) => x !== w);
+        reject(new Error(`waited ${bound} ms for ${what}${s.why ? ` (${s.why})` : ""}; saw ${[seen(), this.picture.describe()]
+          .filter(Boolean).join(", ")}; console so far:\n${this.partial()}`));
+      }, bound);
+      this.progress.push(w);
+    });
+  }
+
+  advanced() {
+    const pending = [];
+    for (const w of this.progress) (w.ok() ? w.resolve() : pending.push(w));
+    this.progress = pending;
+  }
+
+  // Once the program has written the file (the emulated FS read back on
+  // every poll).
+  async waitFile(s) {
+    let there = false;
+    const look = () => readBack(this.ci, s.waitFile).then(() => { there = true; }, () => {});
+    const poll = setInterval(look, 100);
+    try {
+      await this.until(s, `the file ${s.waitFile}`, () => there);
+    } finally {
+      clearInterval(poll);
     }
   }
 
@@ -162,20 +240,23 @@ class Session {
   // when the program has ended without it (the errorlevel marker: it exited
   // in text mode, e.g. refusing a /POV inside a wall); the rest of the script
   // then runs against the shell, and the result shows what the program said.
-  waitVideo(size) {
-    const now = this.frameSizes.at(-1);
-    if (now && `${now[0]}x${now[1]}` === size) return Promise.resolve();
-    return new Promise((resolve) => {
-      const done = () => { this.onVideo = null; resolve(); };
-      this.onVideo = (seen) => { if (seen === size) done(); };
-      const poll = setInterval(() => {
-        if (this.onVideo === null) clearInterval(poll);
-        else if (/@@EL=\d+@@/.test(cleanText(this.raw))) { clearInterval(poll); done(); }
-      }, 50);
-    });
+  waitVideo(s) {
+    const size = () => { const now = this.frameSizes.at(-1); return now && `${now[0]}x${now[1]}`; };
+    return this.until(s, `the screen at ${s.waitVideo}`, () => size() === s.waitVideo || this.exited(),
+      () => `screen ${size() ?? "none yet"}`);
   }
 
+  // The batch printed the program's errorlevel: the program has ended.
+  exited() { return /@@EL=\d+@@/.test(cleanText(this.raw)); }
+
   partial() { return cleanText(this.raw); }
+
+  // What a run that timed out was waiting for.
+  where() {
+    const at = this.step ? `the key step ${JSON.stringify(this.step)}`
+      : this.seen(MARK_RUN) ? "the batch's end" : "the batch to start the program";
+    return `waiting for ${at}; ${this.picture.describe()}; seen so far:\n${this.partial()}`;
+  }
 }
 
 async function readBack(ci, name) {
@@ -188,7 +269,7 @@ async function readBack(ci, name) {
 function withTimeout(promise, ms, describe) {
   let timer;
   const expired = new Promise((_, reject) => {
-    timer = setTimeout(() => reject(new Error(`timed out after ${ms} ms; seen so far:\n${describe()}`)), ms);
+    timer = setTimeout(() => reject(new Error(`timed out after ${ms} ms ${describe()}`)), ms);
   });
   return Promise.race([promise, expired]).finally(() => clearTimeout(timer));
 }

@@ -1,10 +1,17 @@
 // keys.js -- key scripts: a JSON array of steps played against a running
 // emulator, starting when the batch is about to run the program.  Keys are
 // GLFW codes or the names below.
-//   {"press": K} {"release": K} {"hold": K, "ms": N} {"wait": N}
-//   {"waitFor": "text", "timeout": N} {"waitFile": "NAME", "timeout": N}
-//   {"waitVideo": "640x400"} {"shot": "name"}
+//   {"press": K} {"release": K} {"tap": K} (press and release)
+//   {"hold": K, "views": N | "faces": N | "shows": "text" | "ms": N}
+//   {"waitFor": "text"} {"waitFile": "NAME"} {"waitVideo": "640x400"}
+//   {"waitDrawn": true} {"waitViews": N} {"waitFaces": N} {"waitFrames": N}
+//   {"wait": N} (host milliseconds) {"shot": "name"}
 //   {"mouse": [dx, dy]} (DOSBox-X: the mouse moved by dx, dy, what its int 33h driver counts)
+// Waits end on the emulator's progress (docs/harness.md, picture.js), each
+// with "why": the reason its failure message gives, and "within": a bound
+// in host milliseconds (WAIT_BOUND_MS), only so that a run that makes no
+// progress fails instead of hanging.  "wait" and "hold" with "ms" are host
+// time: only for pauses whose length cannot change the outcome.
 "use strict";
 
 // GLFW key codes (what the emulator takes).  "+" and PLUS are the main
@@ -27,16 +34,21 @@ function keyCode(k) {
   throw new Error(`unknown key: ${k} (names: ${Object.keys(KEY_CODES).join(" ")}, A-Z, 0-9)`);
 }
 
-const STEP_KINDS = ["press", "release", "hold", "wait", "waitFor", "waitFile", "waitVideo", "shot", "mouse"];
+const STEP_KINDS = ["press", "release", "tap", "hold", "wait", "waitFor", "waitFile", "waitVideo", "waitDrawn",
+  "waitViews", "waitFaces", "waitFrames", "shot", "mouse"];
+const HOLD_UNTIL = ["views", "faces", "shows", "ms"];
+const WAIT_BOUND_MS = 120000;
 
 function checkScript(script) {
   if (!Array.isArray(script)) throw new Error("key script must be a JSON array");
   for (const step of script) {
     const kinds = STEP_KINDS.filter((k) => k in step);
     if (kinds.length !== 1) throw new Error(`bad key step: ${JSON.stringify(step)}`);
-    for (const k of ["press", "release", "hold"]) if (k in step) keyCode(step[k]);
+    if ("hold" in step && HOLD_UNTIL.filter((k) => k in step).length > 1)
+      throw new Error(`a hold ends on one of ${HOLD_UNTIL.join(", ")}: ${JSON.stringify(step)}`);
+    for (const k of ["press", "release", "tap", "hold"]) if (k in step) keyCode(step[k]);
   }
   return script;
 }
 
-module.exports = { keyCode, checkScript, KEY_CODES };
+module.exports = { keyCode, checkScript, KEY_CODES, WAIT_BOUND_MS };

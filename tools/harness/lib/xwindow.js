@@ -46,7 +46,7 @@ function startXvfb() {
 }
 
 // Plays a key script into the DOSBox window on display once log() shows
-// the batch started the program.  Steps: press, release, hold, wait,
+// the batch started the program.  Steps: press, release, tap, hold (ms), wait,
 // waitFor, waitVideo ("640x400": the window's size once the program set
 // mode 13h).  Every wait is for the emulator's progress (its log, its
 // window), with no limit of its own: the run's timeout (dosbox074.js) ends a
@@ -63,6 +63,7 @@ async function playX(display, script, log, started, what) {
     what.step = JSON.stringify(s);
     if ("press" in s) xdo("keydown", keysym(s.press));
     else if ("release" in s) xdo("keyup", keysym(s.release));
+    else if ("tap" in s) { xdo("keydown", keysym(s.tap)); xdo("keyup", keysym(s.tap)); }
     else if ("hold" in s) { xdo("keydown", keysym(s.hold)); await sleep(s.ms ?? 100); xdo("keyup", keysym(s.hold)); }
     else if ("wait" in s) await sleep(s.wait);
     else if ("waitFor" in s) await until(() => log().includes(s.waitFor), what);
