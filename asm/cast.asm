@@ -20,19 +20,23 @@
 ;    shallow, |dx| <= ly / sec gives lx <= ly (ties to XZ).  So no length
 ;    compare; lx == 0 (steep) skips the second ray (it could only tie, and
 ;    ties go to XZ).
-;  * the walk's cross-axis bounds test is hoisted out of the loop: before
-;    walking, the number of boundaries whose cross coordinate is still
-;    inside the map is computed with one DIV (IDIV for a negative step;
-;    none for the second ray when its reach cannot get to the edge), and
-;    the walk count is the smaller of that and the reach count (the C++
-;    tests every step; cross moves monotonically, so the first step outside
-;    ends both the same way).  The C++'s cap of 65 boundaries is not needed:
-;    the stepping axis meets EDGE on the map border within 65 boundaries,
-;    and the count stays below 65536 (|step| >= 18303 off the axes);
+;  * the cross-axis bounds test: the first ray (NO_REACH, a few
+;    boundaries to its face) tests the top byte of its cross at every
+;    boundary (u32 cross >= CROSS_LIMIT exactly when that byte is
+;    CROSS_LIMIT_TOP or more) and walks at most MAX_LINES: the stepping axis
+;    meets EDGE on the map border within them.  The second ray, whose walk
+;    is the long one, has the test hoisted out of the loop: the number of
+;    boundaries whose cross is still inside the map is computed with one
+;    DIV (IDIV for a negative step; none when its reach cannot get to the
+;    edge), and the walk count is the smaller of that and the reach count
+;    (cross moves monotonically, so the first step outside ends both the
+;    same way as the C++'s test at every step; the count stays below 65536:
+;    |step| >= 18303 off the axes);
 ;  * the step is read from the table once a ray (into EBX: the inside
 ;    count divides by it, the walk copies it);
-;  * the walk is 6 instructions a boundary, the step in EDX: it is done before the
-;    test (the start is biased one step back), SHLD takes the high word,
+;  * the walk is 6 instructions a boundary (8 for a first ray), the step
+;    in EDX: it is done before the test (the start is biased one step
+;    back), SHLD takes the high word,
 ;    OR tests the face and LOOPZ both counts and leaves on a face; the XZ
 ;    walk starts with the one-byte INC/DEC DI (LOOPZ's 11+m: one component);
 ;  * the first ray's hit waits on the stack (its length and its style and
@@ -124,36 +128,29 @@ ENDIF
         jae     short %2
 %endmacro
 
-; Boundaries with cross inside the map: m = (LIMIT - 1 - cross) / step + 1
-; (step > 0) or cross / -step + 1 (step < 0); none (jump to %3) when the
-; first is outside.  %1 = step sign (1: +), ebx = step, %2 = 0: ecx =
-; m (first ray, reach NO_REACH); 1: ecx = min(ecx, m) (ecx = boundaries
-; within reach).  Clobbers eax, edx.
-%macro INSIDE_COUNT 3
+; The second ray's boundaries with cross inside the map: m = (LIMIT - 1 -
+; cross) / step + 1 (step > 0) or cross / -step + 1 (step < 0); none (jump
+; to %2) when the first is outside.  %1 = step sign (1: +), ebx = step,
+; ecx = n boundaries within reach, made min(n, m).  Clobbers eax, edx.
+%macro INSIDE_COUNT 2
 IF %1
         mov     eax,CROSS_LIMIT-1       ; if ((u32)cross >= LIMIT): none
         sub     eax,esi                 ; eax = LIMIT - 1 - cross
-        jb      %3                      ;   (cross > LIMIT - 1)
-IF %2
+        jb      %2                      ;   (cross > LIMIT - 1)
         SURELY_INSIDE eax,%%keep        ; all n boundaries inside: no division
-ENDIF
         cdq                             ; edx = 0 (eax >= 0)
         div     ebx                     ; eax = m - 1 = (LIMIT - 1 - cross) / step
 ELSE
         cmp     esi,CROSS_LIMIT         ; if ((u32)cross >= LIMIT): none
-        jae     %3                      ;   (cross >= LIMIT or < 0)
-IF %2
+        jae     %2                      ;   (cross >= LIMIT or < 0)
         SURELY_INSIDE esi,%%keep        ; all n boundaries inside: no division
-ENDIF
         mov     eax,esi                 ; eax = cross (>= 0)
         cdq                             ; edx = 0
         idiv    ebx                     ; eax = -(m - 1) = cross / step (truncated, step < 0)
         neg     eax                     ; eax = m - 1
 ENDIF
-IF %2
         cmp     ecx,eax                 ; n = min(n, m): n <= m - 1 keeps n
         jbe     short %%keep
-ENDIF
         lea     ecx,[eax+1]             ; n = m
 %%keep:
 %endmacro
@@ -161,9 +158,13 @@ ENDIF
 ; The XZ walk (walk<MAP_CELLS, 1>) over cx boundaries from RayStart %1, step ebx,
 ; %2 = dk (the map step, +-1), %3 = where to go on nothing, %4 = the cross
 ; step's sign (1: +; 0: the bias of FIRST_CROSS is taken back on a hit off
-; the line).  Leaves al = face (1..16), esi = the cross its texture column
-; is taken from (face_column), di = &xwall[...] of its boundary.
-%macro WALK_XZ 4
+; the line), %5 = 1: a first ray (NO_REACH, cx = MAX_LINES: the stepping
+; axis meets EDGE within them), which tests its cross at every boundary,
+; one byte, instead of a division for the count inside (INSIDE_COUNT: a
+; first ray meets a face within a few boundaries).  Leaves al = face
+; (1..16), esi = the cross its texture column is taken from (face_column),
+; di = &xwall[...] of its boundary.
+%macro WALK_XZ 5
         mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
         mov     di,[%1+RayStart.map]    ; di = &xwall[k] - dk
@@ -179,10 +180,14 @@ ELSE                                    ;   and LOOPZ's 11+m counts its one comp
 ENDIF
         add     esi,edx                 ; cross += step
         shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
+IF %5
+        cmp     bh,CROSS_LIMIT_TOP      ; if ((u32)cross >= LIMIT): left the map, return 0
+        jae     short %%end             ;   (f is 0 there)
+ENDIF
         and     bl,-CELL                ; bx = (cross >> 22) * MAP_CELLS
         or      al,[bx+di]              ; f = xwall[line + k]
         loopz   %%walk                  ; f == 0 and boundaries left: next
-        test    al,al                   ; f == 0: nothing within reach
+%%end:  test    al,al                   ; f == 0: nothing within reach
         jz      %3                      ;   return 0
         cmp     al,EDGE                 ; f == EDGE: nothing
         je      %3                      ;   return 0
@@ -197,7 +202,7 @@ ENDIF
 
 ; The YZ walk (walk<1, MAP_CELLS>), as WALK_XZ; %2 = dk * 64 (+-64).
 ; Leaves di = &ywall[k * 64] of the face's boundary.
-%macro WALK_YZ 4
+%macro WALK_YZ 5
         mov     edx,ebx                 ; edx = step (ebx: the walk takes it for the line)
         sub     esi,edx                 ; biased one step back (the loop steps first)
         mov     di,[%1+RayStart.map]    ; di = &ywall[k * 64] - dk * 64
@@ -207,11 +212,18 @@ ENDIF
 ;   dk * 64 = %2 (immediate)    cx = boundaries left    bx = column cross >> 22    al = face
 %%walk: add     esi,edx                 ; cross += step
         add     di,%2                   ; k += dk
+IF %5
+        shld    ebx,esi,16              ; bx = cross >> 16
+        cmp     bh,CROSS_LIMIT_TOP      ; if ((u32)cross >= LIMIT): left the map, return 0
+        jae     short %%end             ;   (f is 0 there)
+        shr     bx,6                    ; bx = cross >> 22 (< 64 inside)
+ELSE
         shld    ebx,esi,10              ; bx low 10 bits = cross >> 22 (< 64 inside)
         and     bx,MAP_CELLS-1          ; bx = cross >> 22
+ENDIF
         or      al,[bx+di]              ; f = ywall[k * 64 + column]
         loopz   %%walk                  ; f == 0 and boundaries left: next
-        test    al,al                   ; f == 0: nothing within reach
+%%end:  test    al,al                   ; f == 0: nothing within reach
         jz      %3                      ;   return 0
         cmp     al,EDGE                 ; f == EDGE: nothing
         je      %3                      ;   return 0
@@ -330,8 +342,8 @@ quad%1_column:
         js      quad%1_shallow          ;   next_run tested the run's first angle)
 ; steep: XZ first, then YZ as far as it could still win
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., NO_REACH)
-        INSIDE_COUNT %3,0,quad%1_no_xz
-        WALK_XZ %4,(%2*2-1),quad%1_no_xz,%3
+        mov     cx,MAX_LINES            ; n = 65 (NO_REACH), each cross tested
+        WALK_XZ %4,(%2*2-1),quad%1_no_xz,%3,1
         X_LENGTH %2                     ; ecx = lx
         TEXWORD (1-%2)                  ; dx = hx's style, texcol
         push    ecx                     ; keep hx on the stack: lx, style, texcol
@@ -346,8 +358,8 @@ quad%1_column:
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., reach)
-        INSIDE_COUNT %2,1,quad%1_kept_xz
-        WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2
+        INSIDE_COUNT %2,quad%1_kept_xz
+        WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2,0
         Y_LENGTH %3                     ; ly < lx: hy wins
         add     sp,6                    ; drop hx
 quad%1_yz_hit:
@@ -373,15 +385,15 @@ quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
         jmp     quad%1_store
 quad%1_no_xz:                           ; no hx: hy = ray_yz(..., NO_REACH)
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2
-        INSIDE_COUNT %2,0,quad%1_void
-        WALK_YZ %5,(%3*128-64),quad%1_void,%2
+        mov     cx,MAX_LINES            ; n = 65 (NO_REACH), each cross tested
+        WALK_YZ %5,(%3*128-64),quad%1_void,%2,1
         Y_LENGTH %3                     ; ecx = ly
         jmp     quad%1_yz_hit
 ; shallow: YZ first, then XZ as far as it could still win
 quad%1_shallow:
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., NO_REACH)
-        INSIDE_COUNT %2,0,quad%1_no_yz
-        WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2
+        mov     cx,MAX_LINES            ; n = 65 (NO_REACH), each cross tested
+        WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2,1
         Y_LENGTH %3                     ; ecx = ly
         TEXWORD %3                      ; dx = hy's style, texcol
         push    ecx                     ; keep hy on the stack: ly, style, texcol
@@ -394,8 +406,8 @@ quad%1_shallow:
         shr     eax,6                   ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
-        INSIDE_COUNT %3,1,quad%1_kept_yz
-        WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
+        INSIDE_COUNT %3,quad%1_kept_yz
+        WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3,0
         X_LENGTH %2                     ; lx <= ly: hx wins
         add     sp,6                    ; drop hy
 quad%1_xz_hit:
@@ -407,8 +419,8 @@ quad%1_kept_yz:
         jmp     quad%1_yz_wins
 quad%1_no_yz:                           ; no hy: hx = ray_xz(..., NO_REACH)
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3
-        INSIDE_COUNT %3,0,quad%1_void
-        WALK_XZ %4,(%2*2-1),quad%1_void,%3
+        mov     cx,MAX_LINES            ; n = 65 (NO_REACH), each cross tested
+        WALK_XZ %4,(%2*2-1),quad%1_void,%3,1
         X_LENGTH %2                     ; ecx = lx
         jmp     quad%1_xz_hit
 ; nothing hit: style 0, texcol 0, d = MAX_DISTANCE - 1, side 0
@@ -428,7 +440,7 @@ quad%1_axis:
         mov     esi,[pov_y16]           ; cross = y << 16 (step 0)
         mov     ebx,[fs:bp+TrigTables.xstep_y] ; ebx = step (0)
         mov     cx,MAX_LINES            ; n = 65
-        WALK_XZ %2,%3,quad%1_void,1
+        WALK_XZ %2,%3,quad%1_void,1,0
         X_LENGTH (1-%1/2)               ; east at 0, west at 180
         jmp     %4
 %endmacro
@@ -437,7 +449,7 @@ quad%1_axis:
         mov     esi,[pov_x16]           ; cross = x << 16 (step 0)
         mov     ebx,[fs:bp+TrigTables.ystep_x] ; ebx = step (0)
         mov     cx,MAX_LINES            ; n = 65
-        WALK_YZ %2,%3,quad%1_void,1
+        WALK_YZ %2,%3,quad%1_void,1,0
         Y_LENGTH (1-%1/2)               ; south at 90, north at 270
         jmp     %4
 %endmacro

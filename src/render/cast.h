@@ -21,6 +21,10 @@ struct AxisHit {
 // is the face's last unit, TEX - 1, never the next face's 0.
 // A walk's 16.16 cross coordinate at or beyond it (unsigned) has left the map.
 constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;
+// CROSS_LIMIT's top byte, its only non-zero one: (u32)cross >= CROSS_LIMIT
+// exactly when cross >> 24 >= CROSS_LIMIT_TOP (the asm walks test one byte).
+constexpr u32 CROSS_LIMIT_TOP = CROSS_LIMIT >> 24;
+static_assert((CROSS_LIMIT & 0xFFFFFF) == 0 && CROSS_LIMIT_TOP < 256, "CROSS_LIMIT is one byte at the top");
 constexpr fix16_16 CELL_FRACTION = ((fix16_16)CELL << 16) - 1; // the 16.16 bits below a grid line
 inline u8 face_column(fix16_16 walked, fix16_16 bias)
 {

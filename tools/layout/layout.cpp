@@ -155,6 +155,7 @@ int main(int argc, char **argv)
     constant("EDGE", EDGE, "the map border's face");
     constant("CELL_FRACTION", CELL_FRACTION, "a 16.16 cross's bits below a grid line (0: on the line)");
     constant("CROSS_LIMIT", CROSS_LIMIT, "(u32)cross must stay below: 16.16 world units");
+    constant("CROSS_LIMIT_TOP", CROSS_LIMIT_TOP, "CROSS_LIMIT >> 24: cross >> 24 below it is inside");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The colormap and the lit drawer's column buffer (FRAME, 16 bits); with
     // LIGHT_IN_DGROUP (320x160) the colormap is light_dgroup instead.
