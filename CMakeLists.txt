@@ -53,7 +53,7 @@ include(cmake/dos.cmake)
 # worth for 336 bytes (docs/performance.md, Start-up).
 set(DOS_COLD src/base/text.cpp src/base/reader.cpp src/game/options.cpp src/game/report.cpp
     src/engine/selftest.cpp src/dos/main.cpp src/dos/platform.cpp src/game/game.cpp src/game/replay.cpp
-    src/render/effects.cpp src/engine/load.cpp src/dos/fault.cpp)
+    src/render/effects.cpp src/engine/load.cpp src/dos/fault.cpp src/game/move.cpp)
 set(DOS_HOT ${CORE_SOURCES} src/dos/routines.cpp src/dos/scale.cpp)
 list(REMOVE_ITEM DOS_HOT ${DOS_COLD})
 set(RAYCASTR_DOS

@@ -13,7 +13,7 @@
 
 namespace {
 
-constexpr i32 MAX_TICKS_PER_FRAME = 8; // a stalled frame does not teleport
+constexpr u32 MAX_FRAME_TIME = 8 * TICK; // a stalled frame does not teleport
 constexpr int SELFTEST_FRAMES = 60;
 constexpr i32 FACE_TICKS = 9; // face frame changes about twice a second
 #if defined(RC_DOS)
@@ -136,15 +136,19 @@ i16 mouse_turn()
     return (i16)(m > ANGLE_180 ? ANGLE_180 : m < -ANGLE_180 ? -ANGLE_180 : m);
 }
 
-// This frame's input from the keyboard, the mouse and the timer.
-FrameInput live_input(u32 *last_tick)
+// This frame's input from the keyboard, the mouse and the clock: the time
+// since the last frame in whole ticks24_8, the PIT counts short of one
+// carried to the next (a clock read a little behind the last, as a tick's
+// interrupt waiting can make it, is no time).
+FrameInput live_input(u32 *last_clock)
 {
-    u32 now = plat::ticks(), dt = now - *last_tick;
-    *last_tick = now;
+    i32 pit = (i32)(plat::clock() - *last_clock);
+    u32 dt = pit < 0 ? 0 : (u32)pit / PIT_PER_TIME;
+    *last_clock += dt * PIT_PER_TIME;
     u8 presses = (u8)((plat::key_hit(key::PLUS) || plat::key_hit(key::KP_PLUS) ? PRESS_PLUS : 0) |
                       (plat::key_hit(key::MINUS) || plat::key_hit(key::KP_MINUS) ? PRESS_MINUS : 0) |
                       (plat::key_hit(key::F12) ? PRESS_SHOT : 0) | (plat::key_hit(key::TAB) ? PRESS_MAP : 0));
-    return FrameInput{held_input(), (u8)(dt > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : dt), presses, mouse_turn()};
+    return FrameInput{held_input(), (u16)(dt > MAX_FRAME_TIME ? MAX_FRAME_TIME : dt), presses, mouse_turn()};
 }
 
 // + and - change the wall height as in the seed, rebuilding the tables.
@@ -157,13 +161,13 @@ void change_height(Engine *e, u8 presses)
     if (s != e->heights.height_scale) build_heights(&e->heights, s);
 }
 
-void move(Engine *e, const FrameInput &in)
+// The frame's movement from the time `at` of play (move_for).
+void move(Engine *e, const FrameInput &in, ticks24_8 at)
 {
     plat::bind_aux(e->trig);
     turn_by(&e->pov, in.turn);
-    u32 ticks = in.ticks > MAX_TICKS_PER_FRAME ? MAX_TICKS_PER_FRAME : in.ticks;
-    for (u32 i = 0; i < ticks; ++i)
-        move_tick(&e->pov, in.held, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
+    ticks24_8 dt = in.dt > MAX_FRAME_TIME ? MAX_FRAME_TIME : in.dt;
+    move_for(&e->pov, in.held, at, dt, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
 }
 
 // name = prefix + n in `digits` digits + ".PCX"
@@ -201,7 +205,8 @@ struct Session {
     Player player;
     Recorder recorder;
     Writer log;
-    u32 last_tick = 0, game_ticks = 0;
+    u32 last_clock = 0;      // plat::clock() of the last frame's time
+    ticks24_8 game_time = 0; // the frames' dt so far
 
     void open(Engine *e)
     {
@@ -224,7 +229,7 @@ struct Session {
     {
         if (o.bench) return bench_input(frame, in);
         if (o.play) return player.next(in);
-        *in = live_input(&last_tick);
+        *in = live_input(&last_clock);
         if (o.record) recorder.put(*in);
         return true;
     }
@@ -260,13 +265,12 @@ bool any_key_hit()
 // it lasted; the mouse's motion meanwhile is dropped.
 u32 pause(Session *s)
 {
-    u32 from = plat::ticks();
+    u32 from = plat::ticks(), clock = plat::clock();
     any_key_hit(); // old hits (the arrows are read as held, their hits never)
     while (!any_key_hit() && !plat::key_down(key::ESC)) poll_break();
     plat::mouse_motion();
-    u32 paused = plat::ticks() - from;
-    s->last_tick += paused; // the pause is no movement
-    return paused;
+    s->last_clock += plat::clock() - clock; // the pause is no movement
+    return plat::ticks() - from;
 }
 
 // The seed's EventLoop: input, movement, one frame, until ESC (or the end
@@ -278,7 +282,6 @@ Stats event_loop(Engine *e, Session *s)
 {
     plat::input_open();
     plat::mouse_open();
-    s->last_tick = plat::ticks();
     render_frame(e);
     present_screen(e);
     show_palette(e);
@@ -291,14 +294,15 @@ Stats event_loop(Engine *e, Session *s)
     beam_time(e, &beam);
     e->times = StageTimes{};
     u32 start = plat::ticks();
+    s->last_clock = plat::clock(); // movement times from here, as Ticks
     FrameInput in;
     while (!plat::key_hit(key::ESC) && (i32)st.frames != s->o.frames && s->next(st.frames, &in)) {
         poll_break();
-        move(e, in);
+        move(e, in, s->game_time);
         change_height(e, in.presses);
         if (in.presses & PRESS_MAP) engine_overhead(e, !e->overhead);
-        s->game_ticks += in.ticks;
-        e->face = (int)(s->game_ticks / FACE_TICKS % FACE_FRAMES);
+        s->game_time += in.dt;
+        e->face = (int)(s->game_time / (FACE_TICKS * TICK) % FACE_FRAMES);
         render_frame(e);
         present_frame(e, &beam);
         ++st.frames;

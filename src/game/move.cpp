@@ -13,16 +13,17 @@ WallHit hit_test(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 a
     return h.x_wall ? X_WALL : Y_WALL;
 }
 
-// Moves along `angle` by one step, sliding along the wall in the way as the
+// Moves along `angle` by `dt` (a tick at most), sliding along the wall in the way as the
 // seed's EventLoop does: an X wall drops the x component if the y direction
 // is free, a Y wall drops the y component if the x direction is free.  The
 // map's open edge is a wall too: a component that would leave the map is
 // dropped and the other kept.
-static void step(Pov *p, i32 angle, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
+static void step(Pov *p, i32 angle, ticks24_8 dt, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
 {
     i32 x = p->x >> 16, y = p->y >> 16;
-    fix16_16 dx = (fix16_16)(((i64)t->cosine[angle] * MOVE_PER_TICK) >> 14); // 2.30 -> 16.16
-    fix16_16 dy = (fix16_16)(((i64)t->sine[angle] * MOVE_PER_TICK) >> 14);
+    i32 run = MOVE_PER_TICK * (i32)dt;                             // world units in 24.8
+    fix16_16 dx = (fix16_16)(((i64)t->cosine[angle] * run) >> 22); // 2.30 * 24.8 -> 16.16
+    fix16_16 dy = (fix16_16)(((i64)t->sine[angle] * run) >> 22);
     WallHit hit = hit_test(w, t, x, y, angle);
     if (hit == X_WALL) { // slide along y?
         dx = 0;
@@ -48,18 +49,32 @@ struct Walk {
 };
 constexpr Walk WALKS[] = {{IN_UP, 0}, {IN_DOWN, ANGLE_180}, {IN_STRAFE_L, ANGLE_270}, {IN_STRAFE_R, ANGLE_90}};
 
-static void move_once(Pov *p, u8 input, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
+// The whole engine units turned from `at` to at + dt: they depend on the
+// time's fraction of a tick only.
+static i32 turned(ticks24_8 at, ticks24_8 dt)
 {
-    if (input & IN_LEFT) p->angle = wrap(p->angle - TURN_PER_TICK);
-    if (input & IN_RIGHT) p->angle = wrap(p->angle + TURN_PER_TICK);
-    for (const Walk &k : WALKS)
-        if (input & k.key) step(p, wrap(p->angle + k.turn), w, cells, t);
+    ticks24_8 f = at % TICK;
+    return (i32)((TURN_PER_TICK * (f + dt)) / TICK - (TURN_PER_TICK * f) / TICK);
 }
 
-void move_tick(Pov *p, u8 input, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
+static void move_once(Pov *p, u8 input, ticks24_8 at, ticks24_8 dt, const WallMaps *w, const u8 *cells,
+                      const TrigTables AUX *t)
 {
-    move_once(p, input, w, cells, t);
-    if (input & IN_RUN) move_once(p, input, w, cells, t); // two steps, each tested against the walls
+    i32 turn = turned(at, dt);
+    p->angle = wrap(p->angle + (input & IN_RIGHT ? turn : 0) - (input & IN_LEFT ? turn : 0));
+    for (const Walk &k : WALKS)
+        if (input & k.key) step(p, wrap(p->angle + k.turn), dt, w, cells, t);
+}
+
+void move_for(Pov *p, u8 input, ticks24_8 at, ticks24_8 dt, const WallMaps *w, const u8 *cells, const TrigTables AUX *t)
+{
+    while (dt) {
+        ticks24_8 d = dt < TICK ? dt : TICK;
+        move_once(p, input, at, d, w, cells, t);
+        if (input & IN_RUN) move_once(p, input, at, d, w, cells, t); // two steps, each tested against the walls
+        at += d;
+        dt -= d;
+    }
 }
 
 void turn_by(Pov *p, i32 by)

@@ -19,8 +19,10 @@ constexpr Leg BENCH_PATH[] = {
     {IN_DOWN, 20},                         // back off
     {IN_RIGHT, 72},                        // a full turn on the spot
 };
-constexpr u8 MAGIC[4] = {'R', 'C', 'R', '2'};
-constexpr u8 MAGIC_V1[4] = {'R', 'C', 'R', 'D'};
+// "RCR" and the version's letter, as get32 reads them: "RCRD" (1), "RCR2",
+// "RCR3" (Recorder's).
+constexpr u32 magic(char v) { return 'R' | 'C' << 8 | 'R' << 16 | (u32)v << 24; }
+static_assert(TICK == 256, "a whole-tick format's ticks byte is dt's high byte");
 constexpr u8 V1_HELD = IN_UP | IN_DOWN | IN_LEFT | IN_RIGHT;
 } // namespace
 
@@ -28,7 +30,7 @@ bool bench_input(u32 frame, FrameInput *in)
 {
     for (const Leg &leg : BENCH_PATH) {
         if (frame < leg.frames) {
-            *in = FrameInput{leg.held, 1, 0, 0};
+            *in = FrameInput{leg.held, TICK, 0, 0};
             return true;
         }
         frame -= leg.frames;
@@ -40,7 +42,7 @@ i32 Recorder::create(const char *name, const Pov &start, i32 height_scale)
 {
     i32 err = out_.create(name);
     if (err) return err;
-    for (u8 b : MAGIC) out_.put(b);
+    put32(magic('3'));
     put32((u32)start.x);
     put32((u32)start.y);
     put32((u32)start.angle);
@@ -57,7 +59,7 @@ void Recorder::put32(u32 v)
 void Recorder::put(const FrameInput &in)
 {
     out_.put(in.held);
-    out_.put(in.ticks);
+    out_.put16(in.dt);
     out_.put(in.presses);
     out_.put16((u16)in.turn);
 }
@@ -77,12 +79,10 @@ const char *Player::open(const char *name, Pov *start, i32 *height_scale)
 {
     i32 err = in_.open(name);
     if (err) return file_error_text(err);
-    u8 magic[4];
-    for (u8 &b : magic) b = (u8)in_.get();
-    bool v2 = true, v1 = true;
-    for (int i = 0; i < 4; ++i) v2 = v2 && magic[i] == MAGIC[i], v1 = v1 && magic[i] == MAGIC_V1[i];
-    if (!v1 && !v2) return "not a RAYCASTR recording";
-    v1_ = v1;
+    u32 m = 0;
+    get32(&m);
+    version_ = m == magic('D') ? 1 : m == magic('2') ? 2 : m == magic('3') ? 3 : 0;
+    if (!version_) return "not a RAYCASTR recording";
     u32 x, y, a, hs;
     if (!get32(&x) || !get32(&y) || !get32(&a) || !get32(&hs)) return "truncated recording";
     if ((x >> 16) >= (u32)WORLD || (y >> 16) >= (u32)WORLD || a >= (u32)ANGLES) return "start outside the map";
@@ -92,12 +92,15 @@ const char *Player::open(const char *name, Pov *start, i32 *height_scale)
     return nullptr;
 }
 
+// In field order; every byte read is checked at the end (get: -1 at the
+// end of the file, which a frame cut short reaches).  A whole-tick format's
+// ticks byte is dt's high byte (dt = ticks * TICK).
 bool Player::next(FrameInput *in)
 {
-    int held = in_.get(), ticks = in_.get(), presses = in_.get();
-    if (presses < 0) return false;
-    int lo = v1_ ? 0 : in_.get(), hi = v1_ ? 0 : in_.get();
-    if (hi < 0) return false; // a frame cut short
-    *in = FrameInput{(u8)(held & (v1_ ? V1_HELD : IN_ALL)), (u8)ticks, (u8)presses, (i16)(u16)(lo | hi << 8)};
+    int held = in_.get(), dt_lo = version_ == 3 ? in_.get() : 0, dt_hi = in_.get(), presses = in_.get();
+    int lo = version_ > 1 ? in_.get() : 0, hi = version_ > 1 ? in_.get() : 0;
+    if ((held | dt_lo | dt_hi | presses | lo | hi) < 0) return false;
+    *in = FrameInput{(u8)(held & (version_ == 1 ? V1_HELD : IN_ALL)), (u16)(dt_lo | dt_hi << 8), (u8)presses,
+                     (i16)(u16)(lo | hi << 8)};
     return true;
 }

@@ -10,21 +10,24 @@
 enum : u8 { PRESS_PLUS = 1, PRESS_MINUS = 2, PRESS_SHOT = 4, PRESS_MAP = 8 };
 
 struct FrameInput {
-    u8 held;    // IN_* (move.h) during this frame's ticks
-    u8 ticks;   // timer ticks of movement this frame
+    u8 held;    // IN_* (move.h) during this frame's time
+    u16 dt;     // the time of movement this frame, ticks24_8 (move.h)
     u8 presses; // PRESS_* keys pressed since the last frame
     i16 turn;   // the mouse's turn this frame, engine units (turn_by)
 };
 
 // The /BENCH path through the demo maze: a 60-cell corridor, a turn into a
 // side corridor, a hall, diagonal runs into walls (sliding), full turns.
-// One tick a frame.  Returns false after the last frame.
+// One tick (TICK) a frame.  Returns false after the last frame.
 bool bench_input(u32 frame, FrameInput *in);
 
-// Recording file: "RCR2", start POV (x, y 16.16, angle), height scale
-// (4 bytes each, little-endian), then 5 bytes a frame: held, ticks,
-// presses, turn (16 bits).  Player also plays the first format, "RCRD":
-// the same header, then 3 bytes a frame (held of the arrows only, no turn).
+// Recording file: "RCR3", start POV (x, y 16.16, angle), height scale
+// (4 bytes each, little-endian), then 6 bytes a frame: held, dt (16 bits,
+// ticks24_8), presses, turn (16 bits).  Player also plays the earlier
+// formats, whose frames moved by whole timer ticks (dt = ticks * TICK):
+// "RCR2", the same header, then 5 bytes a frame: held, ticks, presses,
+// turn; and the first, "RCRD", 3 bytes a frame (held of the arrows only,
+// ticks, presses; no turn).
 class Recorder {
 public:
     i32 create(const char *name, const Pov &start, i32 height_scale); // 0 or DOS error
@@ -45,5 +48,5 @@ public:
 private:
     bool get32(u32 *v);
     Reader in_;
-    bool v1_ = false; // an "RCRD" recording
+    u8 version_ = 3; // 1 "RCRD", 2 "RCR2", 3 "RCR3"
 };

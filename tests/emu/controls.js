@@ -5,7 +5,8 @@
 // report's position.  Then each control must show in the log and recording:
 //   strafe  Alt+RIGHT from (1216,640), a hall, facing east: south, the angle kept;
 //           then "," (strafe left): back north
-//   run     Shift+UP: 20 units a tick where UP alone walks 10
+//   run     Shift+UP: 20 units a tick where UP alone walks 10, each frame
+//           by its own time (dt, 1/256 tick)
 //   mouse   the mouse moved right (int 33h): the view turns right, no key held
 //   pause   Pause, the mouse moved while paused, SPACE: the view did not
 //           turn; the report's "Paused" line, and Ticks as the recorded
@@ -35,14 +36,20 @@ const FACE = { x: 266, y: 133, w: 50, h: 45 };
 
 const IN = { UP: 1, DOWN: 2, LEFT: 4, RIGHT: 8, STRAFE_L: 16, STRAFE_R: 32, RUN: 64 };
 
-// "RCR2": 4 + 16 header bytes, then held, ticks, presses, turn (i16) a frame.
+// "RCR3": 4 + 16 header bytes, then held, dt (u16, 1/256 tick), presses,
+// turn (i16) a frame.
 function frames(rec) {
-  assert.equal(rec.subarray(0, 4).toString("latin1"), "RCR2", "the recording's format");
+  assert.equal(rec.subarray(0, 4).toString("latin1"), "RCR3", "the recording's format");
   const out = [];
-  for (let o = 20; o + 5 <= rec.length; o += 5)
-    out.push({ held: rec[o], ticks: rec[o + 1], presses: rec[o + 2], turn: rec.readInt16LE(o + 3) });
+  for (let o = 20; o + 6 <= rec.length; o += 6)
+    out.push({ held: rec[o], dt: rec.readUInt16LE(o + 1), presses: rec[o + 3], turn: rec.readInt16LE(o + 4) });
   return out;
 }
+
+// A frame moved `units` world units a tick for its dt: the log's whole
+// units differ from the exact motion by less than one, and the step's
+// rounding (1/65536 unit).
+const speed = (f, d, units) => Math.abs(d - (units * f.dt) / 256) < 1 + 1 / 65536;
 
 function logLines(buf) {
   return buf.toString("latin1").trim().split("\n").map((l) => {
@@ -95,19 +102,19 @@ test("controls", async (t) => {
       { press: "LALT" }, { hold: "RIGHT", ms: 800 }, { release: "LALT" }, { wait: 300 }, { hold: ",", ms: 400 }]);
     const s = steps(run, { x: 1216, y: 640 });
     const right = s.filter((f) => f.held === IN.STRAFE_R), left = s.filter((f) => f.held === IN.STRAFE_L);
-    assert.ok(right.some((f) => f.ticks) && left.some((f) => f.ticks), "Alt+RIGHT and , were recorded as strafes");
+    assert.ok(right.some((f) => f.dt) && left.some((f) => f.dt), "Alt+RIGHT and , were recorded as strafes");
     assert.ok(s.every((f) => f.deg === 0 && f.dx === 0), "the angle and x kept");
-    assert.ok(right.every((f) => f.dy === 10 * f.ticks), "Alt+RIGHT: south 10 a tick");
-    assert.ok(left.every((f) => f.dy === -10 * f.ticks), ", : north 10 a tick");
+    assert.ok(right.every((f) => speed(f, f.dy, 10)), "Alt+RIGHT: south 10 a tick");
+    assert.ok(left.every((f) => speed(f, f.dy, -10)), ", : north 10 a tick");
   });
   await t.test("run", async () => {
     const run = await play("run", "DEMO.SCN", "224,288,0", [
       { hold: "UP", ms: 500 }, { press: "LSHIFT" }, { hold: "UP", ms: 500 }, { release: "LSHIFT" }]);
     const s = steps(run, { x: 224, y: 288 });
     const walk = s.filter((f) => f.held === IN.UP), fast = s.filter((f) => f.held === (IN.UP | IN.RUN));
-    assert.ok(walk.some((f) => f.ticks) && fast.some((f) => f.ticks), "UP and Shift+UP were recorded");
-    assert.ok(walk.every((f) => f.dx === 10 * f.ticks), "UP: 10 units a tick");
-    assert.ok(fast.every((f) => f.dx === 20 * f.ticks), "Shift+UP: 20 units a tick");
+    assert.ok(walk.some((f) => f.dt) && fast.some((f) => f.dt), "UP and Shift+UP were recorded");
+    assert.ok(walk.every((f) => speed(f, f.dx, 10)), "UP: 10 units a tick");
+    assert.ok(fast.every((f) => speed(f, f.dx, 20)), "Shift+UP: 20 units a tick");
   });
   await t.test("mouse", async () => {
     const run = await play("mouse", "DEMO.SCN", "224,288,0", [{ mouse: [60, 0] }, { wait: 400 }, { mouse: [60, 0] }]);
@@ -123,8 +130,8 @@ test("controls", async (t) => {
     const m = /^Paused: (\d+) ticks, not in Ticks$/.exec(run.lines.find((l) => l.startsWith("Paused")) ?? "");
     assert.ok(m && +m[1] >= 5, `the report's Paused line: ${m && m[0]}`);
     const ticks = +/^ Ticks: (\d+)$/.exec(run.lines[4])[1];
-    const recorded = run.frames.reduce((a, f) => a + f.ticks, 0);
-    assert.ok(Math.abs(ticks - recorded) <= 3, `Ticks ${ticks} = the frames' ${recorded}, the pause's ${m[1]} left out`);
+    const recorded = run.frames.reduce((a, f) => a + f.dt, 0) / 256;
+    assert.ok(Math.abs(ticks - recorded) <= 3, `Ticks ${ticks} = the frames' ${recorded.toFixed(2)}, the pause's ${m[1]} left out`);
   });
   await t.test("edge", async () => {
     const run = await play("edge", "HARD.SCN", "3900,2590,0", [

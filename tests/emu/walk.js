@@ -9,7 +9,7 @@
 //            corridor instead of stopping
 // After each phase the screen (before ESC) equals raycastr-host's render of
 // the reported POV pixel for pixel, the face box aside (it animates), and ESC
-// leaves text mode and errorlevel 0.  Movement is per timer tick, so the
+// leaves text mode and errorlevel 0.  Movement is by the time (the PIT), so the
 // cycles setting changes only how fast the scene loads.
 // ctest: timeout 180
 "use strict";

@@ -240,8 +240,7 @@ TEST(Fill, KnowingTheBufferChangesNoByte)
     FrameInput in;
     for (u32 f = 0; bench_input(f, &in) || f < 800; ++f, ++frames) {
         u8 held = f < 678 ? in.held : (f & 16 ? IN_DOWN : IN_DOWN | IN_LEFT);
-        for (int t = 0; t < (f < 678 ? in.ticks : 1); ++t)
-            move_tick(&e->pov, held, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
+        move_for(&e->pov, held, 0, f < 678 ? in.dt : TICK, &e->walls, e->scene.cells, aux_ptr<TrigTables>(e->trig));
         i16 was[VIEW_W];
         std::copy(e->fill_rows, e->fill_rows + VIEW_W, was);
         render_frame(e);
