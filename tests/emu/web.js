@@ -17,8 +17,8 @@
 //     DAC's colours (tools/harness/lib/screen.js), the face box aside, and
 //     the canvas shows that frame;
 //   - UP held in the canvas changes the view;
-//   - RIGHT held from the first picture to ESC: every picture the program
-//     changed reaches the canvas (see turningRates), the live f/s readout
+//   - RIGHT held from the first picture to ESC: the canvas gets 90 % of the
+//     report's Frames at least (see checkTurning), the live f/s readout
 //     shows the rate, and the ESC report has its lines and a Position;
 //   - the report appears once: in the screen's place, the screen hidden;
 //   - /? shows the program's list (src/game/options.cpp's HELP_TEXT);
@@ -375,10 +375,12 @@ test("web", async () => {
     await waitFor(page2, "90 program frames on the canvas while turning", () => window.raycastr.painted.length >= 90, 120000);
     const readout = await page2.$eval("#rate", (e) => e.textContent);
     await page2.screenshot({ path: path.join(outDir, "page.png"), fullPage: true });
-    const painted = await page2.evaluate(() => window.raycastr.painted.length);
+    // Painted up to ESC (after it the text screen is painted too); the
+    // frames the program draws before it sees ESC are in Frames only.
+    const painted = await page2.evaluate(() => window.raycastr.painted);
     const turned = await quit(page2, "page-turned.png", "ArrowRight");
     checkReport(turned);
-    checkTurning(check, turned, await page2.evaluate(() => window.raycastr.painted), readout, painted);
+    checkTurning(check, turned, painted, readout);
     await page2.close();
 
     // /?: the program's list on the page.
@@ -422,24 +424,26 @@ test("web", async () => {
   }
 });
 
-// The canvas while turning.  The program turns once per timer tick (18.2 a
-// second, src/game/move.cpp) and draws as fast as it can: above 18.2 f/s
-// some of its frames repeat the one before, and DOSBox-X hands the page only
-// frames that changed.  So the pictures it drew that differ are
-// min(Frames, Ticks) of the report (less a tick or two before RIGHT was
-// down), and 90 % of them must reach the canvas.  The rates are per
+// The canvas while turning.  The program turns every frame by the time the
+// frame took (src/game/move.cpp), so with RIGHT held each frame it draws
+// differs from the one before, and DOSBox-X hands the page each refresh
+// whose lines changed.  The report's Frames are the frames after the first
+// picture, up to ESC; the canvas's over the same emulated time are those
+// painted after the first, and they must be 90 % of Frames at least: the
+// canvas's rate at least 0.9 x the report's f/s.  The rates are per
 // emulated second (Ticks / 18.2065): the emulator falls behind the wall
 // clock when the machine is busy, the program's f/s does not.
-function checkTurning(check, report, painted, readout, atReadout) {
+function checkTurning(check, report, painted, readout) {
   const r = parseReport(report);
   if (!r) return;
   const seconds = r.ticks / TICKS_PER_SECOND;
-  const distinct = Math.min(r.frames, r.ticks);
+  const after = painted.length - 1; // the first picture is drawn before the frames the report counts
   const wall = (painted.at(-1) - painted[0]) / 1000;
-  console.log(`turning: ${painted.length} frames painted in ${wall.toFixed(2)} s wall (${(painted.length / wall).toFixed(2)} f/s), ` +
-    `${(painted.length / seconds).toFixed(2)} per emulated second; the report: ${r.frames} frames (${r.fps} f/s), ${r.ticks} ticks, ` +
-    `so ${distinct} changed pictures; readout "${readout}" after ${atReadout} frames`);
-  check(painted.length >= 0.9 * distinct, `the canvas got ${painted.length} frames of the ${distinct} changed pictures (>= 90 %)`);
+  console.log(`turning: ${after} frames painted after the first picture in ${wall.toFixed(2)} s wall ` +
+    `(${(after / wall).toFixed(2)} f/s), ${(after / seconds).toFixed(2)} per emulated second; ` +
+    `the report: ${r.frames} frames (${r.fps} f/s), ${r.ticks} ticks; readout "${readout}"`);
+  check(after >= 0.9 * r.frames, `the canvas got ${after} frames of the report's ${r.frames} ` +
+    `(${(after / seconds).toFixed(2)} of ${r.fps} f/s, >= 90 %)`);
   const shown = /^(\d+) f\/s on the canvas$/.exec(readout);
   check(shown && +shown[1] > 0, `the live readout shows frames per second on the canvas ("${readout}")`);
 }
