@@ -145,7 +145,7 @@ test("controls", async (t) => {
   await t.test("edge", async () => {
     const run = await play("edge", "HARD.SCN", "3900,2590,0", [
       { hold: "UP", faces: 4, why: "27 ticks or more: 186 units to the edge and stopped there" },
-      { hold: "LEFT", views: 6, why: "LEFT turned toward north" },
+      { hold: "LEFT", views: 10, why: "LEFT turned toward north" },
       { hold: "UP", faces: 3, why: "18 ticks or more sliding along the edge" }]);
     const atEdge = run.log.findIndex((p) => p.deg !== 0);
     assert.ok(atEdge > 0 && run.log[atEdge - 1].x >= 4086, `east to the edge: x ${run.log[atEdge - 1]?.x}`);

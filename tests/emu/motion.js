@@ -9,8 +9,8 @@
 //   - those frames outnumber the timer ticks they took by half again (they
 //     would be at most one a tick if the view moved once a tick);
 //   - the recorded times add up to the report's Ticks within a tick or two.
-// Key holds are host milliseconds: the test asks for per-frame facts and
-// ratios of emulated time, never for a number of frames a hold must reach.
+// Keys are held until the view changed a number of times (frames that
+// moved); the test asks for per-frame facts and ratios of emulated time.
 // ctest: timeout 300
 "use strict";
 const { test } = require("node:test");
@@ -19,7 +19,7 @@ const fs = require("fs");
 const os = require("os");
 const path = require("path");
 const { execFileSync } = require("child_process");
-const { harness, paths, checkReport, parseReport } = require("./common");
+const { harness, paths, checkReport, parseReport, DRAWN, RUNNING } = require("./common");
 
 const IN = { UP: 1, RIGHT: 8 };
 const TICK = 256; // ticks24_8 (src/game/move.h)
@@ -51,8 +51,8 @@ test("the view moves every frame in play", async () => {
   const r = await harness.run({
     ...paths(), args: "DATA\\DEMO.SCN /RECORD:R.RCR /LOG:L.LOG", cycles: "fixed 3000",
     timeoutMs: 120000, readFiles: ["R.RCR", "L.LOG"],
-    keys: [{ waitVideo: "640x400" }, { wait: 1500 }, { hold: "UP", ms: 1500 }, { hold: "RIGHT", ms: 2500 },
-      { wait: 300 }, { hold: "ESC", ms: 150 }],
+    keys: [DRAWN, RUNNING, { hold: "UP", views: 40, why: "UP moved the view" },
+      { hold: "RIGHT", views: 60, why: "RIGHT turned the view" }, { tap: "ESC" }],
   });
   checkReport(r.lines);
   assert.equal(r.errorlevel, 0, "errorlevel");

@@ -18,6 +18,7 @@ const assert = require("node:assert/strict");
 const path = require("path");
 const { withProbe, checkProbe } = require("./probe");
 const { attack } = require("./observed");
+const { SETTLE } = require("./common");
 
 const [RAYCASTR, RC320160, DATA] = process.argv.slice(2);
 const MEMORY = /^RAYCASTR: memory: not enough free memory/;

@@ -52,17 +52,17 @@ async function phase(name, pov, keys) {
   return pos;
 }
 
-// A key is held until the view changed N times (N frames that moved: at
-// least N ticks) or N face frames passed (9 ticks each, the game's clock);
-// the distances asked for are three ticks (30 units), enough to show the
-// direction, and the walls are reached in fewer ticks than held.
+// A key is held until N face frames passed (the face steps every 9 timer
+// ticks, the game's clock; the first step may come a tick after the
+// press): the distances asked for are three ticks (30 units), enough to
+// show the direction, and the walls are reached in fewer ticks than held.
 test("walk", async (t) => {
   await t.test("forward", async () => {
-    const fwd = await phase("forward", "224,288,0", [{ hold: "UP", views: 6, why: "UP moved the view" }]);
+    const fwd = await phase("forward", "224,288,0", [{ hold: "UP", faces: 2, why: "9 ticks or more: 90 units" }]);
     assert.ok(fwd.x >= 224 + 30 && fwd.y === 288 && fwd.deg === 0, `forward: east along the view to ${fwd.x},${fwd.y}`);
   });
   await t.test("turn", async () => {
-    const turn = await phase("turn", "224,288,0", [{ hold: "LEFT", views: 6, why: "LEFT turned the view" }]);
+    const turn = await phase("turn", "224,288,0", [{ hold: "LEFT", faces: 1, why: "1 to 9 ticks: less than 90 degrees" }]);
     assert.ok(turn.deg > 270 && turn.deg < 360 && turn.x === 224, `turn: left, toward north, to ${turn.deg} degrees`);
   });
   await t.test("blocked", async () => {
