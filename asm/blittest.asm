@@ -2,6 +2,7 @@
 ; rep movsb, rep movsw or rep movsd (the seed's BlitTest utility measured
 ; what the wider moves buy into system and into video memory).
         INCLUDE "tasm.inc"
+        INCLUDE "pc.inc"                ; WORD_BYTES DWORD_SHIFT
         IDEAL
         P386
 
@@ -19,7 +20,7 @@ PROC    asm_block_copy dst_seg:word, src_seg:word, bytes:word, width:dword
         xor     si,si                   ; si = di = 0
         xor     di,di
         cld
-        cmp     ax,2
+        cmp     ax,WORD_BYTES           ; width: 1, WORD_BYTES or DWORD_BYTES
         je      short @@words
         ja      short @@dwords
         rep     movsb                   ; bytes x 1
@@ -29,7 +30,7 @@ PROC    asm_block_copy dst_seg:word, src_seg:word, bytes:word, width:dword
         rep     movsw
         jmp     short @@done
 @@dwords:
-        shr     cx,2                    ; bytes / 4 moves
+        shr     cx,DWORD_SHIFT          ; bytes / 4 moves
         rep     movsd
 @@done: RET
 ENDP    asm_block_copy

@@ -48,6 +48,7 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; VIEW_W ANGLES CELL ..., Slice View TrigTables WallMaps
+        INCLUDE "pc.inc"                ; DWORD_BITS WORD_BYTES ...
 
         PUBLIC  asm_gen_view
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
@@ -74,7 +75,7 @@ trig_base       dw ?                    ; const TrigTables AUX *t
 slice_off       dw ?                    ; &v->slice[i] - 2 * bp (the same until a wraps)
 view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
-seed_entry      dw 2 dup (?)            ; the near entry's CALL FAR target: offset, segment
+seed_entry      dd ?                    ; the near entry's CALL FAR target: offset, segment
 
 ; The near entry C++ calls (in .text): GenView runs in the variants segment
 ; (src/dos/raycastr.ld), as the variants' do, so that .text keeps room for
@@ -86,7 +87,7 @@ PROC    asm_gen_view
         mov     [word seed_entry],view_seed ; seed_entry = CS + __variants_paras : view_seed
         mov     ax,cs
         add     ax,__variants_paras
-        mov     [word seed_entry+2],ax
+        mov     [word seed_entry+WORD_BYTES],ax
         call    far [seed_entry]        ; view_seed(the same arguments)
         RET
 ENDP    asm_gen_view
@@ -103,7 +104,7 @@ ENDP    asm_gen_view
         mov     ebx,[fs:bp+%2]          ; ebx = step
         mov     eax,ebx                 ; edx:eax = step * first (first = |along - pov|
         imul    [dword %1+RayStart.first] ;   <= 64: the 386's multiply ends early on it)
-        shrd    eax,edx,6               ; eax = (i32)(that >> 6)
+        shrd    eax,edx,CELL_BITS       ; eax = (i32)(that >> 6)
         add     eax,[%3]                ; cross = (pov << 16) + eax
 IF %4
         mov     esi,eax                 ; esi = cross
@@ -119,7 +120,7 @@ ENDIF
 ; to %2.  Clobbers edx.
 %macro SURELY_INSIDE 2
         mov     edx,%1                  ; edx = room / 2^22, in 64-unit boundaries
-        shr     edx,22
+        shr     edx,CROSS_CELL_SHIFT
         cmp     edx,ecx                 ; room >= n * 64 units: n stays
         jae     short %2
 %endmacro
@@ -178,7 +179,7 @@ ELSE                                    ;   and LOOPZ's 11+m counts its one comp
         dec     di                      ; k += dk (-1)
 ENDIF
         add     esi,edx                 ; cross += step
-        shld    ebx,esi,16              ; bx = cross >> 16 (ebx's high half: don't care)
+        shld    ebx,esi,FIX16_BITS      ; bx = cross >> 16 (ebx's high half: don't care)
         and     bl,-CELL                ; bx = (cross >> 22) * MAP_CELLS
         or      al,[bx+di]              ; f = xwall[line + k]
         loopz   %%walk                  ; f == 0 and boundaries left: next
@@ -207,7 +208,7 @@ ENDIF
 ;   dk * 64 = %2 (immediate)    cx = boundaries left    bx = column cross >> 22    al = face
 %%walk: add     esi,edx                 ; cross += step
         add     di,%2                   ; k += dk
-        shld    ebx,esi,10              ; bx low 10 bits = cross >> 22 (< 64 inside)
+        shld    ebx,esi,DWORD_BITS-CROSS_CELL_SHIFT ; bx low 10 bits = cross >> 22 (< 64 inside)
         and     bx,MAP_CELLS-1          ; bx = cross >> 22
         or      al,[bx+di]              ; f = ywall[k * 64 + column]
         loopz   %%walk                  ; f == 0 and boundaries left: next
@@ -228,7 +229,7 @@ ENDIF
 %macro X_LENGTH 1
         movzx   ecx,di                  ; ecx = &xwall[k]
 IF %1
-        shl     ecx,6                   ; ecx = along - x = 64 * &xwall[k] - (64 * w + x)
+        shl     ecx,CELL_BITS           ; ecx = along - x = 64 * &xwall[k] - (64 * w + x)
         sub     ecx,[x_origin]
 ELSE
         imul    ecx,ecx,-CELL           ; ecx = x - along = (64 * w + x) - 64 * &xwall[k]
@@ -262,20 +263,20 @@ ENDIF
 IF %1
         mov     ax,bp                   ; a = (bp - t) / 4
         sub     ax,[trig_base]
-        shr     ax,2
+        shr     ax,TRIG_SHIFT
         mov     [bx+Slice.angle],ax     ; v->slice[i].angle = a
         mov     [word bx+Slice.side],1  ; .side = 1 (Y wall), .pad = 0
 ELSE
         movzx   eax,bp                  ; a = (bp - t) / 4 (upper half 0: side 0, pad 0)
         sub     ax,[trig_base]
-        shr     ax,2
+        shr     ax,TRIG_SHIFT
         mov     [bx+Slice.angle],eax    ; v->slice[i].angle = a, .side = 0, .pad = 0
 ENDIF
 %endmacro
 
 ; dx = the slice's style (al) and texcol, from esi = cross (%1: reversed)
 %macro TEXWORD 1
-        shld    edx,esi,24              ; dh = (cross >> 16) & 255 (dx = cross >> 8)
+        shld    edx,esi,DWORD_BITS-FIX16_BITS+BYTE_BITS ; dh = (cross >> 16) & 255 (dx = cross >> 8)
         and     dh,TEX-1                ; col = (cross >> 16) & 63
 IF %1
         xor     dh,TEX-1                ; col = 63 - col
@@ -293,8 +294,8 @@ ENDIF
         mov     si,[view_cos_off]       ; edx:eax = t->view_cos[i] * length (the length
         mov     eax,[fs:bp+si]          ;   the multiplier: below 2^29 inside the map, where
         imul    ecx                     ;   view_cos is near 2^30: the 386 ends sooner)
-        add     edx,2000h-MIN_DISTANCE*4000h ; + 2^45 (the low half gets 0), - MIN_DISTANCE * 2^46
-        sar     edx,14                  ; edx = d - MIN_DISTANCE = >> 46
+        add     edx,DISTANCE_HALF_HI-MIN_DISTANCE*DISTANCE_ONE_HI ; + 2^45 (the low half gets 0), - MIN_DISTANCE * 2^46
+        sar     edx,DISTANCE_SHIFT-DWORD_BITS ; edx = d - MIN_DISTANCE = >> 46
         cmp     edx,MAX_DISTANCE-1-MIN_DISTANCE ; d outside MIN_DISTANCE..MAX_DISTANCE-1: clamp
         ja      quad%1_clamp
         add     dx,MIN_DISTANCE         ; d
@@ -343,13 +344,13 @@ quad%1_column:
         div     [dword fs:bp+TrigTables.csc_abs]
         sub     eax,[%5+RayStart.first] ; reach < first: no boundary, hx wins
         jl      quad%1_kept_xz
-        shr     eax,6                   ; ecx = (reach - first) / 64 + 1
+        shr     eax,CELL_BITS           ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., reach)
         INSIDE_COUNT %2,1,quad%1_kept_xz
-        WALK_YZ %5,(%3*128-64),quad%1_kept_xz,%2
+        WALK_YZ %5,((%3*2-1)*MAP_CELLS),quad%1_kept_xz,%2
         Y_LENGTH %3                     ; ly < lx: hy wins
-        add     sp,6                    ; drop hx
+        add     sp,DWORD_BYTES+WORD_BYTES ; drop hx
 quad%1_yz_hit:
         TEXWORD %3                      ; dx = hy's style, texcol
 quad%1_yz_wins:
@@ -362,11 +363,11 @@ quad%1_xz_wins:
 ; v->slice[i].distance = d (dx); next column
 quad%1_store:
         mov     [bx+Slice.distance],dx  ; distance
-        add     ebp,10004h              ; ++i, ++a: bp += 4 (a < ANGLES inside a run), and the
+        add     ebp,FIX16_ONE+TRIG_ENTRY ; ++i, ++a: bp += 4 (a < ANGLES inside a run), and the
         jnc     quad%1_column           ;   run's count in the upper half: next column
         jmp     next_run
 quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
-        sar     edx,31                  ; d < MIN_DISTANCE: 0 - 1, else 0
+        sar     edx,DWORD_BITS-1        ; d < MIN_DISTANCE: 0 - 1, else 0
         not     edx                     ; d < MIN_DISTANCE: 0, else -1
         and     edx,MAX_DISTANCE-1-MIN_DISTANCE ; MIN_DISTANCE or MAX_DISTANCE - 1 (less MIN_DISTANCE)
         add     dx,MIN_DISTANCE
@@ -374,14 +375,14 @@ quad%1_clamp:                           ; d outside MIN_DISTANCE..MAX_DISTANCE-1
 quad%1_no_xz:                           ; no hx: hy = ray_yz(..., NO_REACH)
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2
         INSIDE_COUNT %2,0,quad%1_void
-        WALK_YZ %5,(%3*128-64),quad%1_void,%2
+        WALK_YZ %5,((%3*2-1)*MAP_CELLS),quad%1_void,%2
         Y_LENGTH %3                     ; ecx = ly
         jmp     quad%1_yz_hit
 ; shallow: YZ first, then XZ as far as it could still win
 quad%1_shallow:
         FIRST_CROSS %5,TrigTables.ystep_x,pov_x16,%2 ; hy = ray_yz(..., NO_REACH)
         INSIDE_COUNT %2,0,quad%1_no_yz
-        WALK_YZ %5,(%3*128-64),quad%1_no_yz,%2
+        WALK_YZ %5,((%3*2-1)*MAP_CELLS),quad%1_no_yz,%2
         Y_LENGTH %3                     ; ecx = ly
         TEXWORD %3                      ; dx = hy's style, texcol
         push    ecx                     ; keep hy on the stack: ly, style, texcol
@@ -391,13 +392,13 @@ quad%1_shallow:
         div     [dword fs:bp+TrigTables.sec_abs]
         sub     eax,[%4+RayStart.first] ; reach < first: no boundary, hy wins
         jl      quad%1_kept_yz
-        shr     eax,6                   ; ecx = (reach - first) / 64 + 1
+        shr     eax,CELL_BITS           ; ecx = (reach - first) / 64 + 1
         lea     ecx,[eax+1]
         FIRST_CROSS %4,TrigTables.xstep_y,pov_y16,%3 ; hx = ray_xz(..., reach)
         INSIDE_COUNT %3,1,quad%1_kept_yz
         WALK_XZ %4,(%2*2-1),quad%1_kept_yz,%3
         X_LENGTH %2                     ; lx <= ly: hx wins
-        add     sp,6                    ; drop hy
+        add     sp,DWORD_BYTES+WORD_BYTES ; drop hy
 quad%1_xz_hit:
         TEXWORD (1-%2)                  ; dx = hx's style, texcol
         jmp     quad%1_xz_wins
@@ -452,14 +453,14 @@ PROC    view_seed FAR w:word, t:word, x:dword, y:dword, angle:dword, v:word
         add     ax,TrigTables.view_cos  ; view_cos_off = &t->view_cos[0] (less bp, below)
         mov     [view_cos_off],ax
         mov     eax,[x]                 ; pov_x16 = x << 16
-        shl     eax,16
+        shl     eax,FIX16_BITS
         mov     [pov_x16],eax
         mov     eax,[y]                 ; pov_y16 = y << 16
-        shl     eax,16
+        shl     eax,FIX16_BITS
         mov     [pov_y16],eax
         movzx   ebx,[word w]            ; ebx = w
         mov     eax,ebx                 ; x_origin = 64 * w + x
-        shl     eax,6
+        shl     eax,CELL_BITS
         add     eax,[x]
         mov     [x_origin],eax
         lea     eax,[ebx+WallMaps.ywall] ; y_origin = w->ywall + y
@@ -469,7 +470,7 @@ PROC    view_seed FAR w:word, t:word, x:dword, y:dword, angle:dword, v:word
         and     al,CELL-1
         mov     [ray_west+RayStart.first],eax ; west: first = x - (x & ~63), along = x & ~63
         mov     cx,[x]                  ;   di = &xwall[x >> 6] + 1
-        shr     cx,6
+        shr     cx,CELL_BITS
         add     cx,bx
         inc     cx
         mov     [ray_west+RayStart.map],cx
@@ -496,7 +497,7 @@ PROC    view_seed FAR w:word, t:word, x:dword, y:dword, angle:dword, v:word
         sub     ax,HALF_FOV
         jns     short @@a0              ; if (a < 0) a += ANGLES
         add     ax,ANGLES
-@@a0:   shl     ax,2                    ; bp = t + a * 4: the column's table index
+@@a0:   shl     ax,TRIG_SHIFT           ; bp = t + a * 4: the column's table index
         add     ax,[trig_base]
         mov     bp,ax
         sub     [view_cos_off],bp       ; view_cos_off = &t->view_cos[0] - bp
@@ -515,13 +516,13 @@ next_run:
         jcxz    view_done
         mov     ax,bp                   ; a = (bp - t) / 4
         sub     ax,[trig_base]
-        shr     ax,2
+        shr     ax,TRIG_SHIFT
         cmp     ax,ANGLES               ; a == ANGLES (after the last quadrant): a = 0
         jne     short @@octant
         xor     ax,ax
         mov     bp,[trig_base]          ; bp = t + 0 * 4: less by ANGLES * 4, so
-        add     [word view_cos_off],ANGLES*4 ;   view_cos_off gains that
-        add     [word slice_off],ANGLES*8 ;   and slice_off twice that
+        add     [word view_cos_off],ANGLES*TRIG_ENTRY ;   view_cos_off gains that
+        add     [word slice_off],ANGLES*Slice_size ;   and slice_off twice that
 @@octant:
         xor     dx,dx                   ; ax = o = a / 45 degrees, dx = a % 45 degrees
         mov     bx,ANGLE_90/2
@@ -534,14 +535,14 @@ next_run:
         shr     ax,1                    ; ax = q = o / 2; o odd: 45 degrees into q
         jc      short @@run
         dec     [word columns_left]     ; o even: the axis angle 90q alone
-        mov     edx,-10000h             ; ebp's upper half = -1: one column
+        mov     edx,-FIX16_ONE          ; ebp's upper half = -1: one column
         mov     dx,bp
         mov     ebp,edx
         xchg    ax,bx                   ; bx = q: jump to q's axis ray
         cmp     bl,1
         jb      quad0_axis
         je      quad1_axis
-        cmp     bl,2
+        cmp     bl,ANGLE_180/ANGLE_90
         je      quad2_axis
         jmp     quad3_axis
 @@open: cmp     dx,cx                   ; n = min(left, n)
@@ -550,7 +551,7 @@ next_run:
 @@half: shr     ax,1                    ; ax = q = o / 2
 @@run:  sub     [columns_left],dx       ; columns_left -= n
         neg     dx                      ; ebp's upper half = -n: the run's count (bp
-        shl     edx,16                  ;   is below 65536 - 4 inside the tables: no
+        shl     edx,WORD_BITS           ;   is below 65536 - 4 inside the tables: no
         mov     dx,bp                   ;   carry from the lower half)
         mov     ebp,edx
 ; csc < sec is the same on the whole open octant (csc and sec are 1/|sin|
@@ -563,7 +564,7 @@ next_run:
         cmp     bl,1
         jb      quad0_column
         je      quad1_column
-        cmp     bl,2
+        cmp     bl,ANGLE_180/ANGLE_90
         je      quad2_column
         jmp     quad3_column
 
@@ -572,9 +573,9 @@ next_run:
         QUAD    2,0,0,ray_west,ray_north ; west, north
         QUAD    3,1,0,ray_east,ray_north ; east, north
         AXIS_XZ 0,ray_east,1,quad0_xz_hit ; 0: east
-        AXIS_YZ 1,ray_south,64,quad1_yz_hit ; 90: south
+        AXIS_YZ 1,ray_south,MAP_CELLS,quad1_yz_hit ; 90: south
         AXIS_XZ 2,ray_west,-1,quad2_xz_hit ; 180: west
-        AXIS_YZ 3,ray_north,-64,quad3_yz_hit ; 270: north
+        AXIS_YZ 3,ray_north,-MAP_CELLS,quad3_yz_hit ; 270: north
 ENDP    view_seed
 
         END

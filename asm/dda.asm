@@ -40,7 +40,7 @@ dda_w           dw ?                    ; w (a hit's cell is its pointer less w)
 dda_c           dw ?                    ; c
 dda_v           dw ?                    ; v
 view_angle      dw ?                    ; the POV's angle
-far_entry       dw 2 dup (?)            ; the near entry's CALL FAR target: offset, segment
+far_entry       dd ?                    ; the near entry's CALL FAR target: offset, segment
 pov_x_lo        db ?                    ; x & 255: the texture column's base
 pov_y_lo        db ?                    ; y & 255
 east            db ?                    ; the column faces east (1) or not (0)
@@ -58,9 +58,9 @@ south           db ?                    ; south (1) or not
 ; needs no test: units < m, and units * 2^32 / m < 2^29 = FAR_LIMIT.
 ; Clobbers eax, edx.
 %macro DDA_AXIS 1
-        cmp     esi,200h                ; m <= 2^9: delta = FAR_LIMIT
+        cmp     esi,CELL*FIX16_ONE*FIX16_ONE/FAR_LIMIT ; m <= 2^9 = 2^38 / FAR_LIMIT: delta = FAR_LIMIT
         jbe     short dda_far%1
-        mov     edx,40h                 ; delta = 2^38 / m (< 2^29)
+        mov     edx,CELL                ; delta = 2^38 / m (< 2^29): edx:eax = CELL << 32
         xor     eax,eax
         div     esi
         mov     ecx,eax
@@ -119,7 +119,7 @@ ENDIF
         sub     dl,al                   ; u = (cross >> 16) - cell * 64
         cmp     dl,TEX-1                ; 0..63: col = u
         jbe     short %%col
-        sar     dl,7                    ; u < 0: -1, u > 63: 0
+        sar     dl,BYTE_BITS-1          ; u < 0: -1, u > 63: 0
         not     dl                      ; u < 0: 0, u > 63: -1
         and     dl,TEX-1                ; col = 0 or 63
 %%col:
@@ -177,7 +177,7 @@ dda_yhit%1:
         add     dl,[pov_x_lo]           ; dl = (cross >> 16) & 255, cross = (x << 16) + (perp * rdx >> 16)
         mov     ax,bx                   ; al = (map_x * 64) & 255: the face's start
         sub     ax,[dda_w]
-        shl     al,6
+        shl     al,CELL_BITS
         DDA_COLUMN                      ; col = dda_column(cross, map_x)
 IF %3
         xor     dl,TEX-1                ; south: col = 63 - col
@@ -193,15 +193,15 @@ PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:wo
         USES    ebp, ebx, esi, edi
         mov     bx,[word angle]         ; bx = &t->...[angle] - TrigTables field
         mov     [view_angle],bx
-        shl     bx,2
+        shl     bx,TRIG_SHIFT
         add     bx,[t]
         mov     eax,[fs:bx+TrigTables.cosine] ; dir_x = (cos + 2^13) >> 14
-        add     eax,2000h
-        sar     eax,14
+        add     eax,FIX30_TO_16_HALF
+        sar     eax,FIX30_TO_16
         mov     [dir_x],eax
         mov     eax,[fs:bx+TrigTables.sine] ; dir_y = (sin + 2^13) >> 14
-        add     eax,2000h
-        sar     eax,14
+        add     eax,FIX30_TO_16_HALF
+        sar     eax,FIX30_TO_16
         mov     [dir_y],eax
         mov     eax,[x]                 ; units_w = x & 63, units_e = 64 - that
         mov     [pov_x_lo],al
@@ -220,7 +220,7 @@ PROC    view_dda FAR w:word, t:word, c:word, x:dword, y:dword, angle:dword, v:wo
         mov     ax,[word y]             ; cell0 = w + (y >> 6) * 64 + (x >> 6)
         and     ax,-CELL
         mov     cx,[word x]
-        shr     cx,6
+        shr     cx,CELL_BITS
         add     ax,cx
         mov     dx,[w]                  ; dda_w = w
         mov     [dda_w],dx
@@ -238,17 +238,17 @@ dda_column:
         mov     ecx,[ebx+edi*4+CameraTables.camera]
         mov     eax,[dir_y]             ; eax = (dir_y * cam16 + 0x8000) >> 16
         imul    ecx
-        add     eax,8000h
+        add     eax,FIX16_HALF
         adc     edx,0
-        shrd    eax,edx,16
+        shrd    eax,edx,FIX16_BITS
         mov     ebx,[dir_x]             ; rdx = dir_x - that
         sub     ebx,eax
         mov     [ray_dx],ebx
         mov     eax,[dir_x]             ; rdy = dir_y + (dir_x * cam16 + 0x8000) >> 16
         imul    ecx
-        add     eax,8000h
+        add     eax,FIX16_HALF
         adc     edx,0
-        shrd    eax,edx,16
+        shrd    eax,edx,FIX16_BITS
         add     eax,[dir_y]
         mov     [ray_dy],eax
         mov     eax,ebx                 ; esi = |rdx|
@@ -299,8 +299,8 @@ dda_void:
 ; the column's end (finish_column): cl = style, dl = texcol, ch = side,
 ; esi = perp (16.16)
 dda_emit:
-        add     esi,8000h               ; d = (perp + 0x8000) >> 16, clamped
-        shr     esi,16
+        add     esi,FIX16_HALF          ; d = (perp + 0x8000) >> 16, clamped
+        shr     esi,FIX16_BITS
         cmp     esi,MIN_DISTANCE        ; d < MIN_DISTANCE: MIN_DISTANCE
         jae     short @@min
         mov     si,MIN_DISTANCE
@@ -317,7 +317,7 @@ dda_store:
         jl      short @@qa
         sub     ax,ANGLES
 @@qa:   movzx   ebx,[word dda_v]        ; bx = &v->slice[i]
-        lea     bx,[ebx+edi*8+View.slice]
+        lea     bx,[ebx+edi*Slice_size+View.slice]
         mov     [bx+Slice.style],cl     ; style, texcol, distance, angle
         mov     [bx+Slice.texcol],dl
         mov     [bx+Slice.distance],si

@@ -6,6 +6,7 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; VIEW_W VIEW_H TEX STYLES TEXTURE_BYTES MAX_HEIGHT LIGHT_OFFSET LIGHT_BUFFER LIGHT_LEVELS, Slice View
+        INCLUDE "pc.inc"                ; DWORD_SHIFT DWORD_BYTES OP_GS ...
 
         PUBLIC  asm_draw_walls, asm_fill_floor_ceiling, asm_scalers
         PUBLIC  asm_clipped, asm_clipped_seg
@@ -89,17 +90,17 @@ PROC    asm_draw_walls v:word, height:word, textures:word, screen:word
         add     bx,bx
         add     bx,cx
         mov     bx,[es:bx]              ; bx = rows = height[s.distance]
-        shl     bx,2                    ; bx = rows * 4 (index into scalers)
+        shl     bx,DWORD_SHIFT          ; bx = rows * 4 (index into scalers)
         mov     ah,[es:di+Slice.style]  ; ah = s.style
         test    ah,ah                   ; !s.style: nothing hit, drawn as void
         jz      short @@void
-        shl     ah,4                    ; ax = style * 4096 (al: any, cleared below)
+        shl     ah,2*TEX_BITS-BYTE_BITS ; ax = style * 4096 (al: any, cleared below)
         movzx   si,[byte es:di+Slice.texcol] ; si = s.texcol * 64
-        shl     si,6
+        shl     si,TEX_BITS
         mov     al,0                    ; si = textures + (style-1) * 4096 + texcol * 64
         add     si,ax
         add     si,dx
-        cmp     bx,VIEW_H*4             ; rows > VIEW_H: clipped
+        cmp     bx,VIEW_H*DWORD_BYTES   ; rows > VIEW_H: clipped
         ja      short @@clip
         call    far [es:bx+asm_scalers] ; asm_scalers[rows](): the slice
 @@next: inc     bp                      ; ++i
@@ -146,8 +147,8 @@ PROC    clipped NEAR
         push    ebx
         push    edx
         movzx   ebx,bp                  ; ebx = rows
-        shr     bx,2
-        mov     eax,TEX*10000h          ; edx = step = (TEX << 16) / rows
+        shr     bx,DWORD_SHIFT
+        mov     eax,TEX*FIX16_ONE       ; edx = step = (TEX << 16) / rows
         xor     edx,edx
         div     ebx
         mov     edx,eax
@@ -158,8 +159,8 @@ PROC    clipped NEAR
         neg     eax
         imul    eax,edx                 ; ebx = offset = -top * step
         mov     ebx,eax
-        rol     ebx,16                  ; ebx = frac:int (bx = offset >> 16)
-        rol     edx,16                  ; edx = step frac:int
+        rol     ebx,FIX16_BITS          ; ebx = frac:int (bx = offset >> 16)
+        rol     edx,FIX16_BITS          ; edx = step frac:int
         mov     eax,edx                 ; eax = step fraction << 16
         xor     ax,ax
         add     ebx,eax                 ; fraction one step ahead, CF = its carry
@@ -213,12 +214,12 @@ IFNDEF RC_NO_EFFECTS
         test    bx,bx                   ; !s.style: nothing hit, drawn as void
         jz      %%void
         movzx   si,[byte bp+Slice.texcol] ; si = textures + (style-1) * 4096 + texcol * 64
-        shl     si,6
+        shl     si,TEX_BITS
         add     si,[ss:ebx*2+style_base] ;   + style_base[style]
         movzx   eax,[word bp+Slice.distance] ; eax = s.distance
 IF %1
         mov     bx,ax                   ; bx = min(d, LIGHT_LEVELS << 7): from 2048
-        cmp     bx,LIGHT_LEVELS*128     ;   units on the darkest level (out of
+        cmp     bx,LIGHT_LEVELS*LIGHT_STEP     ;   units on the darkest level (out of
         jae     short %%far             ;   line: the usual way falls through)
 %%row:  lea     bx,[ebx*2+LIGHT_MAP]    ; bh = cmap / 256 + min(d >> 7, LIGHT_LEVELS)
         mov     bl,0                    ; bx = cmap + row * 256
@@ -242,7 +243,7 @@ ENDIF
 %%void: call    lit_void_slice          ; nothing hit: the slice is void
         jmp     short %%next
 IF %1
-%%far:  mov     bx,LIGHT_LEVELS*128     ; d >= 2048: level LIGHT_LEVELS
+%%far:  mov     bx,LIGHT_LEVELS*LIGHT_STEP     ; d >= 2048: level LIGHT_LEVELS
         jmp     short %%row
 ENDIF
 %endmacro
@@ -264,7 +265,7 @@ PROC    lit_void_slice NEAR
         push    bp                      ; void_slice with bp = rows * 4
         movzx   eax,[word bp+Slice.distance] ; bp = height[s.distance] * 4
         mov     bp,[ss:edx+eax*2]       ;   (ss: ds may be FRAME)
-        shl     bp,2
+        shl     bp,DWORD_SHIFT
         call    void_slice              ; the rows, colour 0
         pop     bp
         RET
@@ -333,7 +334,7 @@ ENDIF
 ; bp / 4 = height[d] clipped to VIEW_H and centred, all colour 0.
 ; gs:di = screen + column.  Clobbers ax, bp, si.
 PROC    void_slice NEAR
-        shr     bp,2                    ; bp = rows
+        shr     bp,DWORD_SHIFT          ; bp = rows
         mov     ax,VIEW_H               ; top = (VIEW_H - rows) >> 1
         sub     ax,bp
         sar     ax,1
@@ -415,7 +416,7 @@ IF %1
         mov     al,[LIGHT_SEG:si]
         xchg    dx,si
 ENDIF
-        imul    bp,bp,-5                ; bp = stores_end - rows * 5
+        imul    bp,bp,-MOV_GS_SI16_AL_BYTES                ; bp = stores_end - rows * 5
         add     bp,stores_end
         call    bp                      ; rows r-1 .. 0: screen[top + r][i] = al
         inc     di                      ; ++i
@@ -466,7 +467,7 @@ PROC    asm_fill_floor_ceiling screen:word, v:word, height:word, rows:word, ceil
         cmp     ax,[bp]                 ; was > r: the slice shrank
         ja      short @@shrank
 @@next: add     si,Slice_size           ; ++i
-        add     bp,2
+        add     bp,WORD_BYTES
         dec     cx
         jnz     @@col
         RET
@@ -522,7 +523,7 @@ PROC    fill_run NEAR
         movzx   bx,dl                   ; bp = stores_end - (dh - dl) * 5
         movzx   bp,dh
         sub     bp,bx
-        imul    bp,bp,-5
+        imul    bp,bp,-MOV_GS_SI16_AL_BYTES
         add     bp,stores_end
         imul    si,bx,VIEW_W            ; si = screen + dl * VIEW_W + i
         add     si,di
@@ -534,7 +535,7 @@ ENDP    fill_run
 stores:
 %assign row VIEW_H-1
 %rep VIEW_H
-        db      65h, 88h, 84h           ; mov [gs:si+row*VIEW_W],al (disp16 always: 5 bytes)
+        db      OP_GS, OP_MOV_RM8_R8, MODRM_SI16_AL ; mov [gs:si+row*VIEW_W],al (disp16 always: 5 bytes)
         dw      row*VIEW_W
 %assign row row-1
 %endrep

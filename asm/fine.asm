@@ -33,8 +33,16 @@ minor_rest      dd ?                    ;   its first remainder less t
 hx_cross        dd ?                    ; the XZ hit's cross
 hy_cross        dd ?                    ; the YZ hit's cross
 lx              dd ?                    ; the XZ hit's length (16.16)
-fine_units      dd 4 dup (?)            ; to the first boundary west, east, north, south
-fine_map        dw 4 dup (?)            ; &xwall[k] west, east; &ywall[k * 64] north, south
+fine_units:                             ; to the first boundary west, east, north, south
+units_w         dd ?
+units_e         dd ?
+units_n         dd ?
+units_s         dd ?
+fine_map:                               ; &xwall[k] west, east; &ywall[k * 64] north, south
+map_w           dw ?
+map_e           dw ?
+map_n           dw ?
+map_s           dw ?
 cur_dk          dw ?                    ; the walk's map step: +-1 (XZ), +-64 (YZ)
 hx_map          dw ?                    ; &xwall[k] of the XZ hit
 hy_map          dw ?                    ; &ywall[k * 64] of the YZ hit
@@ -43,7 +51,7 @@ offset_ptr      dw ?                    ; &f->offset[i]
 cos_ptr         dw ?                    ; &f->view_cos[i]
 slice_ptr       dw ?                    ; &v->slice[i]
 columns_left    dw ?                    ; columns still to cast
-far_entry       dw 2 dup (?)            ; the near entry's CALL FAR target: offset, segment
+far_entry       dd ?                    ; the near entry's CALL FAR target: offset, segment
 east            db ?                    ; the column faces east (1) or not (0)
 south           db ?                    ; south (1) or not
 hx_face         db ?                    ; the XZ hit's face (0: none)
@@ -79,9 +87,9 @@ IF %1 = 0
 ELSE
         movzx   ebx,[byte south]        ; the boundaries run south or north
         mov     eax,ebx                 ; dk = south ? 64 : -64
-        shl     eax,7
+        shl     eax,MAP_BITS+1
         sub     eax,MAP_CELLS
-        add     bl,2                    ; north, south: entries 2, 3
+        add     bl,(units_n-fine_units)/DWORD_BYTES ; north, south: entries 2, 3
 ENDIF
         mov     [cur_dk],ax
         mov     eax,[fine_units+ebx*4]  ; eax = units, di = &map[k] of the first boundary
@@ -111,10 +119,10 @@ fine_none:
 ; 0) (cross >> 22) * 64, YZ (cross >> 22).
 %macro FINE_LINE 1
 IF %1 = 0
-        shld    ebx,esi,16              ; bx = cross >> 16
+        shld    ebx,esi,FIX16_BITS      ; bx = cross >> 16
         and     bl,-CELL                ; bx = (cross >> 22) * MAP_CELLS
 ELSE
-        shld    ebx,esi,10              ; bx low 10 bits = cross >> 22
+        shld    ebx,esi,DWORD_BITS-CROSS_CELL_SHIFT ; bx low 10 bits = cross >> 22
         and     bx,MAP_CELLS-1          ; bx = cross >> 22
 ENDIF
 %endmacro
@@ -138,17 +146,17 @@ ENDIF
 PROC    fine_major%1 NEAR
         call    fine_set%1              ; the walk's constants, eax = units, di
         mul     [dword t_val]           ; edx:eax = units * t
-        shrd    eax,edx,4               ; partial = (units * t) >> 4
-        shr     edx,4                   ;   (>= 2^32 or > FAR_LIMIT: FAR_LIMIT)
+        shrd    eax,edx,FIX20_TO_16     ; partial = (units * t) >> 4
+        shr     edx,FIX20_TO_16         ;   (>= 2^32 or > FAR_LIMIT: FAR_LIMIT)
         jnz     short @@cap
         cmp     eax,FAR_LIMIT
         jbe     short @@part
 @@cap:  mov     eax,FAR_LIMIT
 @@part: mov     edx,[t_val]             ; step = min(t << 2, FAR_LIMIT)
-        cmp     edx,FAR_LIMIT/4
+        cmp     edx,FAR_LIMIT>>(CELL_BITS-FIX20_TO_16)
         jb      short @@step
-        mov     edx,FAR_LIMIT/4
-@@step: shl     edx,2
+        mov     edx,FAR_LIMIT>>(CELL_BITS-FIX20_TO_16)
+@@step: shl     edx,CELL_BITS-FIX20_TO_16 ; (64 t in 16.16)
         cmp     [dword cur_dir],0       ; backward: -partial, -step
         jg      short @@fwd
         neg     eax
@@ -169,13 +177,13 @@ ENDP    fine_major%1
 PROC    fine_minor%1 NEAR
         call    fine_set%1              ; the walk's constants, eax = units, di
         mov     edx,eax                 ; edx:eax = units << 36
-        shl     edx,4
+        shl     edx,FIX20_TO_16
         xor     eax,eax
         div     [dword t_val]           ; first = (units << 36) / t (< 2^23: t >= 2^20)
         sub     edx,[t_val]             ; rest - t
         mov     [minor_rest],edx
         mov     esi,eax                 ; esi = first.q
-        mov     edx,400h                ; per = 2^42 / t
+        mov     edx,(CELL*FIX16_ONE)>>(DWORD_BITS-FIX20_BITS) ; per = 2^42 / t
         xor     eax,eax
         div     [dword t_val]
         mov     ecx,edx                 ; ecx = per.r
@@ -212,14 +220,14 @@ PROC    fine_length NEAR
         xor     eax,edx
         sub     eax,edx
         mul     [dword fs:bx]           ; edx:eax = that * sec
-        add     eax,8                   ; + 8
+        add     eax,FIX20_TO_16_HALF    ; + 8
         adc     edx,0
-        shrd    eax,edx,4               ; >> 4
-        shr     edx,4                   ; >= 2^31: 0x7FFFFFFF
+        shrd    eax,edx,FIX20_TO_16     ; >> 4
+        shr     edx,FIX20_TO_16         ; >= 2^31: 0x7FFFFFFF
         jnz     short @@cap
         test    eax,eax
         jns     short @@l
-@@cap:  mov     eax,7FFFFFFFh
+@@cap:  mov     eax,INT32_MAX
 @@l:    RET
 ENDP    fine_length
 
@@ -235,41 +243,41 @@ PROC    view_fine FAR w:word, f:word, x:dword, y:dword, angle:dword, v:word
         add     ax,FineTables.view_cos-FineTables.offset ; cos_ptr = &f->view_cos[0]
         mov     [cos_ptr],ax
         mov     eax,[angle]             ; angle4 = 4 * angle
-        shl     eax,2
+        shl     eax,FINE_BITS
         mov     [angle4],eax
         mov     bx,[w]                  ; wall_base = w
         mov     [wall_base],bx
         mov     eax,[x]                 ; pov_x16 = x << 16
         mov     ecx,eax
-        shl     eax,16
+        shl     eax,FIX16_BITS
         mov     [pov_x16],eax
         mov     eax,ecx                 ; west: units = x & 63, &xwall[x >> 6]
         and     eax,CELL-1
-        mov     [fine_units],eax
+        mov     [units_w],eax
         neg     eax                     ; east: units = 64 - (x & 63), &xwall[(x >> 6) + 1]
         add     eax,CELL
-        mov     [fine_units+4],eax
-        shr     cx,6
+        mov     [units_e],eax
+        shr     cx,CELL_BITS
         add     cx,bx
-        mov     [fine_map],cx
+        mov     [map_w],cx
         inc     cx
-        mov     [fine_map+2],cx
+        mov     [map_e],cx
         mov     eax,[y]                 ; pov_y16 = y << 16
         mov     ecx,eax
-        shl     eax,16
+        shl     eax,FIX16_BITS
         mov     [pov_y16],eax
         mov     eax,ecx                 ; north: units = y & 63, &ywall[y & ~63]
         and     eax,CELL-1
-        mov     [fine_units+8],eax
+        mov     [units_n],eax
         neg     eax                     ; south: units = 64 - (y & 63), &ywall[(y & ~63) + 64]
         add     eax,CELL
-        mov     [fine_units+12],eax
+        mov     [units_s],eax
         and     cx,-CELL
         add     cx,bx
         add     cx,WallMaps.ywall
-        mov     [fine_map+4],cx
+        mov     [map_n],cx
         add     cx,MAP_CELLS
-        mov     [fine_map+6],cx
+        mov     [map_s],cx
         mov     ax,[v]                  ; slice_ptr = &v->slice[0]
         mov     [slice_ptr],ax
         mov     [word columns_left],VIEW_W
@@ -300,7 +308,7 @@ fine_column:
 @@kx:   lea     eax,[edx*4]             ; kx4 = 4 kx, ky4 = 4 (FINE_Q - 1 - kx)
         mov     [kx4],eax
         neg     eax
-        add     eax,(FINE_Q-1)*4
+        add     eax,(FINE_Q-1)*DWORD_BYTES
         mov     [ky4],eax
         cmp     edx,FINE_Q/2            ; kx >= FINE_Q / 2: XZ is the major walk
         jb      short @@yz
@@ -336,7 +344,7 @@ fine_column:
         je      short @@nolx
         movzx   eax,[word hx_map]            ; along - x = 64 * (&xwall[k] - w) - x
         sub     ax,[wall_base]
-        shl     eax,6
+        shl     eax,CELL_BITS
         sub     eax,[x]
         mov     si,[word kx4]           ; lx = fine_length(.., sec_q[kx])
         lea     bx,[bp+si+FineTables.sec_q]
@@ -359,7 +367,7 @@ fine_column:
         mov     eax,[lx]
         cmp     eax,edi
         ja      short @@hy
-        mov     dl,[byte hx_cross+2]    ; col = (cross >> 16) & 63, east ? col : 63 - col
+        mov     dl,[byte hx_cross+FIX16_BITS/BYTE_BITS]    ; col = (cross >> 16) & 63, east ? col : 63 - col
         and     dl,TEX-1
         cmp     [byte east],0
         jne     short @@xcol
@@ -370,7 +378,7 @@ fine_column:
         test    bl,bl
         jz      short @@void
         mov     eax,edi                 ; len = ly
-        mov     dl,[byte hy_cross+2]    ; col = (cross >> 16) & 63, south ? 63 - col : col
+        mov     dl,[byte hy_cross+FIX16_BITS/BYTE_BITS]    ; col = (cross >> 16) & 63, south ? 63 - col : col
         and     dl,TEX-1
         cmp     [byte south],0
         je      short @@ycol
@@ -379,8 +387,8 @@ fine_column:
 @@perp: mov     ch,dl                   ; ch = col (the multiply takes edx)
         mov     si,[cos_ptr]            ; d = ((u64)len * view_cos[i] + 2^45) >> 46, clamped
         mul     [dword fs:si]
-        add     edx,2000h
-        shr     edx,14
+        add     edx,DISTANCE_HALF_HI
+        shr     edx,DISTANCE_SHIFT-DWORD_BITS
         mov     esi,edx
         mov     dl,ch                   ; dl = col
         call    clamp_distance
@@ -390,15 +398,15 @@ fine_column:
         mov     si,MAX_DISTANCE-1
 @@angle:
         mov     eax,[fine_a]            ; angle = ((a + 2) >> 2) % ANGLES
-        add     eax,2
-        shr     eax,2
+        add     eax,FINE_ANGLES/ANGLES/2
+        shr     eax,FINE_BITS
         cmp     ax,ANGLES
         jb      short @@store
         xor     ax,ax
 @@store:
         call    store_slice
-        add     [word offset_ptr],2     ; ++i
-        add     [word cos_ptr],4
+        add     [word offset_ptr],WORD_BYTES ; ++i
+        add     [word cos_ptr],DWORD_BYTES
         dec     [word columns_left]
         jnz     fine_column
         RET

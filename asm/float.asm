@@ -48,7 +48,7 @@ slice_ptr       dw ?                    ; &v->slice[i]
 view_angle      dw ?                    ; the POV's angle
 cw_near         dw ?                    ; the 387 control word as the caller set it
 cw_down         dw ?                    ; the same, rounding down (FIST = floor)
-far_entry       dw 2 dup (?)            ; the near entry's CALL FAR target: offset, segment
+far_entry       dd ?                    ; the near entry's CALL FAR target: offset, segment
 hx_face         db ?                    ; the XZ hit's face (0: none)
 fl_pos0         db ?                    ; dx > 0
 fl_pos1         db ?                    ; dy > 0
@@ -72,7 +72,7 @@ PROC    store_quartered NEAR
 @@pos:  cmp     ax,ANGLES               ; qa >= ANGLES: qa -= ANGLES
         jl      short @@qa
         sub     ax,ANGLES
-@@qa:   add     [word quarter_ptr],2    ; the next column's quarter
+@@qa:   add     [word quarter_ptr],WORD_BYTES ; the next column's quarter
         jmp     store_slice             ; v->slice[i] (its RET is ours)
 ENDP    store_quartered
 
@@ -111,7 +111,7 @@ ELSE
         mov     ecx,[fl_y]
 ENDIF
         mov     di,cx                   ; di = k = p >> 6 (dp < 0)
-        shr     di,6
+        shr     di,CELL_BITS
         and     ecx,CELL-1              ; num = k * 64 - p = -(p & 63)
         neg     ecx
         mov     ebp,-CELL               ; num's step: -64
@@ -130,7 +130,7 @@ ENDIF
 IF %1 = 0
         add     di,[wall_base]          ; ds:di = &xwall[k]
 ELSE
-        shl     di,6                    ; ds:di = &ywall[k * 64]
+        shl     di,MAP_BITS             ; ds:di = &ywall[k * 64]
         add     di,[wall_base]
         add     di,WallMaps.ywall
 ENDIF
@@ -153,7 +153,7 @@ ENDIF
 IF %1 = 0
         and     bx,-CELL                ;   XZ: (n >> 6) * MAP_CELLS (MAP_CELLS = CELL)
 ELSE
-        shr     bx,6                    ;   YZ: n >> 6
+        shr     bx,CELL_BITS            ;   YZ: n >> 6
 ENDIF
         test    al,CELL-1               ; dq < 0 && c == line * 64: the cell below
         jnz     short @@look
@@ -204,7 +204,7 @@ PROC    view_float FAR w:word, x:dword, y:dword, angle:dword, v:word, quarter:wo
         USES    ebp, ebx, esi, edi
         fnstcw  [cw_near]               ; cw_down = the caller's control word, RC = 01b (down)
         mov     ax,[cw_near]
-        or      ah,4
+        or      ah,FPU_RC_DOWN_HI
         mov     [cw_down],ax
         fld     [qword cos_lo]          ; fl_c = c, fl_s = s, fl_focal = focal
         fstp    [qword fl_c]
@@ -286,7 +286,7 @@ float_column:
         mov     si,MAX_DISTANCE-1
 @@angle:
         call    store_quartered         ; v->slice[i], angle + quarter[i]
-        add     [dword fl_o2],2         ; ++i
+        add     [dword fl_o2],2*1       ; ++i: 2i - (VIEW_W - 1) grows by 2
         cmp     [dword fl_o2],VIEW_W+1  ; i < VIEW_W: 2i - (VIEW_W - 1) < VIEW_W + 1
         jl      float_column
         RET

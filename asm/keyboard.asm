@@ -14,6 +14,7 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; KEY_CTRL KEY_E0 KEY_PAUSE KEY_C KEY_BREAK
+        INCLUDE "pc.inc"                ; DOS_INT KEYBOARD_DATA PIC_* ...
 
         EXTRN   dgroup_seg:WORD                 ; start.asm: DGROUP, for ISRs
         PUBLIC  kb_state, kb_hit, kb_break, kb_isr
@@ -27,19 +28,19 @@ PROC    kb_isr NEAR
         push    bx
         push    ds
         mov     ds,[word cs:dgroup_seg] ; ds = DGROUP
-        in      al,60h                  ; al = scancode byte
+        in      al,KEYBOARD_DATA        ; al = scancode byte
         movzx   bx,[byte kb_skip]       ; bx = place in the Pause sequence
         test    bx,bx                   ; inside one (0: no)?
         jnz     short @@pause
-@@key:  cmp     al,0E0h                 ; if (al == 0xE0) prefix = 0x80
+@@key:  cmp     al,KEY_PREFIX_E0        ; if (al == 0xE0) prefix = 0x80
         je      short @@e0
-        cmp     al,0E1h                 ; if (al == 0xE1) a Pause begins
+        cmp     al,KEY_PREFIX_E1        ; if (al == 0xE1) a Pause begins
         je      short @@e1
         movzx   bx,al                   ; bx = code & 0x7F
-        and     bl,7Fh
+        and     bl,KEY_RELEASE-1
         or      bl,[byte kb_prefix]     ;    | prefix
         mov     [byte kb_prefix],0      ; prefix = 0
-        shr     al,7                    ; al = released
+        shr     al,BYTE_BITS-1          ; al = released
         xor     al,1                    ; al = pressed
         mov     [byte kb_state+bx],al   ; kb_state[bx] = pressed
         jz      short @@eoi             ; releases need no more checks
@@ -52,7 +53,7 @@ PROC    kb_isr NEAR
         or      al,[byte kb_state+KEY_E0+KEY_CTRL]
         or      [byte kb_break],al      ; kb_break |= ctrl held
         jmp     short @@eoi
-@@e0:   mov     [byte kb_prefix],80h    ; next code is an E0 key
+@@e0:   mov     [byte kb_prefix],KEY_E0 ; next code is an E0 key
         jmp     short @@eoi
 @@e1:   mov     [byte kb_skip],1        ; skip = 1: pause_seq[1] comes next
         mov     [byte kb_hit+KEY_PAUSE],1 ; kb_hit[KEY_PAUSE] = 1 until read
@@ -65,16 +66,16 @@ PROC    kb_isr NEAR
         cmp     bx,PAUSE_LEN            ; if (skip == 6) the sequence is whole
         je      short @@eoi
         mov     [byte kb_skip],bl       ; kb_skip = skip: drop this byte
-@@eoi:  mov     al,20h                  ; non-specific EOI to the master PIC
-        out     20h,al
+@@eoi:  mov     al,PIC_EOI              ; non-specific EOI to the master PIC
+        out     PIC_MASTER,al
         pop     ds                      ; registers back
         pop     bx
         pop     ax
         iret                            ; return from the interrupt
 ENDP    kb_isr
 
-pause_seq db    0E1h, 1Dh, 45h, 0E1h, 9Dh, 0C5h ; what the Pause key sends
-PAUSE_LEN EQU   6                       ; its length
+pause_seq db    KEY_PREFIX_E1, KEY_CTRL, KEY_NUM, KEY_PREFIX_E1, KEY_RELEASE+KEY_CTRL, KEY_RELEASE+KEY_NUM ; what the Pause key sends
+PAUSE_LEN EQU   $-pause_seq             ; its length
 
 ; int 1Bh (BIOS Ctrl-Break) and int 23h (DOS Ctrl-C): note it, carry on;
 ; plat::begin hooks both from the start, asm_input_install again with int 9
@@ -91,15 +92,15 @@ ENDP    asm_break_isr
 ; void hook(al = vector, dx = handler, si = slot)
 PROC    hook NEAR
         push    es                      ; keep es
-        mov     ah,35h                  ; es:bx = old vector
-        int     21h
+        mov     ah,DOS_GET_VECTOR       ; es:bx = old vector
+        int     DOS_INT
         mov     [word cs:si],bx         ; slot = old vector
-        mov     [word cs:si+2],es
+        mov     [word cs:si+WORD_BYTES],es
         push    ds                      ; keep ds
         push    cs                      ; ds:dx = new handler
         pop     ds
-        mov     ah,25h                  ; int 21h/25h: set the vector
-        int     21h
+        mov     ah,DOS_SET_VECTOR       ; int 21h/25h: set the vector
+        int     DOS_INT
         pop     ds                      ; ds, es back
         pop     es
         RET
@@ -111,8 +112,8 @@ PROC    unhook NEAR
         je      short @@done
         push    ds                      ; keep ds
         lds     dx,[cs:si]              ; ds:dx = old vector
-        mov     ah,25h                  ; int 21h/25h: set the vector
-        int     21h
+        mov     ah,DOS_SET_VECTOR       ; int 21h/25h: set the vector
+        int     DOS_INT
         pop     ds                      ; ds back
         mov     [dword cs:si],0         ; slot = 0: restore only once
 @@done: RET
@@ -121,15 +122,15 @@ ENDP    unhook
 ; extern "C" void asm_input_install(void)
 PROC    asm_input_install
         USES    ebx, esi
-        mov     al,23h                  ; Ctrl-C first: DOS must not kill us
+        mov     al,VEC_CTRL_C                  ; Ctrl-C first: DOS must not kill us
         mov     dx,asm_break_isr
         mov     si,old23
         call    hook                    ; hook(23h, asm_break_isr, &old23)
-        mov     al,1Bh
+        mov     al,VEC_CTRL_BREAK
         mov     dx,asm_break_isr
         mov     si,old1B
         call    hook                    ; hook(1Bh, asm_break_isr, &old1B)
-        mov     al,09h
+        mov     al,VEC_KEYBOARD
         mov     dx,kb_isr
         mov     si,old09
         call    hook                    ; hook(09h, kb_isr, &old09)
@@ -139,13 +140,13 @@ ENDP    asm_input_install
 ; extern "C" void asm_input_restore(void)  -- idempotent
 PROC    asm_input_restore
         USES    esi
-        mov     al,09h
+        mov     al,VEC_KEYBOARD
         mov     si,old09
         call    unhook                  ; unhook(09h, &old09)
-        mov     al,1Bh
+        mov     al,VEC_CTRL_BREAK
         mov     si,old1B
         call    unhook                  ; unhook(1Bh, &old1B)
-        mov     al,23h
+        mov     al,VEC_CTRL_C
         mov     si,old23
         call    unhook                  ; unhook(23h, &old23)
         RET
@@ -156,8 +157,8 @@ old1B   dd      0                       ; previous int 1Bh handler
 old23   dd      0                       ; previous int 23h handler
 
         UDATASEG
-kb_state  db    256 dup (?)             ; held keys, see keys.h
-kb_hit    db    256 dup (?)             ; pressed since last asked
+kb_state  db    KEY_CODES dup (?)             ; held keys, see keys.h
+kb_hit    db    KEY_CODES dup (?)             ; pressed since last asked
 kb_break  db    ?                       ; Ctrl-Break / Ctrl-C seen
 kb_prefix db    ?                       ; 80h after an E0 byte
 kb_skip   db    ?                       ; Pause bytes matched so far (0: none)

@@ -9,6 +9,7 @@
 ; above a 32-bit near return, and puts them back for the far return.  Not
 ; reentrant (one map is drawn at a time).
         INCLUDE "tasm.inc"
+        INCLUDE "pc.inc"                ; WORD_BYTES
         IDEAL
         P386
 
@@ -17,7 +18,7 @@
         PUBLIC  asm_overhead_map
 
         UDATASEG
-far_target      dw 2 dup (?)            ; the entry's CALL FAR target: offset, segment
+far_target      dd ?                    ; the entry's CALL FAR target: offset, segment
 far_return      dd ?                    ; the thunk's far return (the entry's CS:IP)
 cpp_return      dd ?                    ; C++'s 32-bit near return
 
@@ -27,7 +28,7 @@ PROC    asm_overhead_map
         mov     [word far_target],overhead_thunk ; far_target = CS + __variants_paras : overhead_thunk
         mov     ax,cs
         add     ax,__variants_paras
-        mov     [word far_target+2],ax
+        mov     [word far_target+WORD_BYTES],ax
         call    far [far_target]        ; overhead_thunk(the same arguments)
         RET
 ENDP    asm_overhead_map

@@ -4,14 +4,15 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; SCREEN_W VIEW_W VIEW_H PRESENT_STRIP(S), Slice, PresentPlan
+        INCLUDE "pc.inc"                ; WORD_BYTES DWORD_BYTES DWORD_SHIFT
 
         PUBLIC  asm_blit
         PUBLIC  asm_present_plan
         PUBLIC  asm_present_view
 
 ; asm_present_view's locals, below bp: mtop, and the end of plan->h.
-MTOP        EQU 2                       ; [bp-MTOP] = mtop = (VIEW_H - m) >> 1
-STRIPS_END  EQU 4                       ; [bp-STRIPS_END] = &plan->h[PRESENT_STRIPS]
+MTOP        EQU WORD_BYTES              ; [bp-MTOP] = mtop = (VIEW_H - m) >> 1
+STRIPS_END  EQU 2*WORD_BYTES            ; [bp-STRIPS_END] = &plan->h[PRESENT_STRIPS]
 
         CODESEG
 ; extern "C" void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst,
@@ -41,9 +42,9 @@ PROC    asm_blit src:word, src_stride:dword, dst:word, width:dword, rows:dword
 ;   ds:si = src row    es:di = dst row    bx = width
 ;   dx = src_stride - width    ax = SCREEN_W - width    bp = rows left
 @@row:  mov     cx,bx                   ; cx = width / 4 dwords
-        shr     cx,2
+        shr     cx,DWORD_SHIFT
         rep movsd                       ; dst[x] = src[x], 4 at a time
-        test    bl,2                    ; width & 2: one word more
+        test    bl,WORD_BYTES           ; width & 2: one word more
         jz      short @@odd
         movsw                           ; dst[x] = src[x], 2 bytes
 @@odd:  test    bl,1                    ; width & 1: one byte more
@@ -67,7 +68,7 @@ ENDP    asm_blit
 ; One row of a strip: dst[x] = src[x] for its PRESENT_STRIP bytes, then
 ; si, di to the next row.
 %macro STRIP_ROW 0
-%rep PRESENT_STRIP/4
+%rep PRESENT_STRIP/DWORD_BYTES
         movsd                           ; dst[x] = src[x], 4 at a time
 %endrep
         add     si,VIEW_W-PRESENT_STRIP ; next row
@@ -223,7 +224,7 @@ PROC    asm_present_view src:word, dst:word, plan:word
         jz      short @@below
 ; register map of the band:
 ;   ds:si = src row    es:di = dst row    ax = rows left
-@@row:  mov     cx,VIEW_W/4             ; one whole row
+@@row:  mov     cx,VIEW_W/DWORD_BYTES   ; one whole row
         rep movsd                       ; dst[x] = src[x], 4 at a time
         add     di,SCREEN_W-VIEW_W      ; dst += SCREEN_W (src is at the next row)
         dec     ax                      ; one row fewer

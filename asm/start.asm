@@ -5,7 +5,8 @@
 ; (clang -m16) calls with `calll` and the routines return with a 32-bit RET
 ; (tasm.inc: PROC); they keep EBX ESI EDI EBP DS ES FS GS; DF clear.
         INCLUDE "tasm.inc"
-        INCLUDE "layout.inc"            ; FAULT_CODE_LEN
+        INCLUDE "layout.inc"            ; FAULT_CODE_LEN VEC_* DOS_GET_VECTOR ...
+        INCLUDE "pc.inc"                ; DOS_INT FLAGS_286 PIC_* ...
         IDEAL
         P386
 
@@ -28,20 +29,20 @@ PROC    _start NEAR
         ; ---- refuse an 8086/186/286: FLAGS bits 12-15 tell them apart ----
         pushf                           ; ax = FLAGS
         pop     ax
-        and     ax,0FFFh                ; try to clear bits 12..15
+        and     ax,WORD_MASK-FLAGS_286  ; try to clear bits 12..15
         push    ax                      ; FLAGS = ax
         popf
         pushf                           ; ax = FLAGS as kept
         pop     ax
-        and     ax,0F000h               ; 8086/186 keep them all set
-        cmp     ax,0F000h               ; if (ax == 0xF000) not a 386
+        and     ax,FLAGS_286            ; 8086/186 keep them all set
+        cmp     ax,FLAGS_286            ; if (ax == 0xF000) not a 386
         je      short @@not386
-        or      ax,7000h                ; try to set IOPL/NT
+        or      ax,FLAGS_IOPL_NT        ; try to set IOPL/NT
         push    ax                      ; FLAGS = ax
         popf
         pushf                           ; ax = FLAGS as kept
         pop     ax
-        test    ax,7000h                ; a real-mode 286 keeps them clear
+        test    ax,FLAGS_IOPL_NT        ; a real-mode 286 keeps them clear
         jz      short @@not386
 
         ; ---- 386: 32-bit registers clean, ESP upper half zero -----------
@@ -65,8 +66,8 @@ PROC    _start NEAR
         ; ---- give DOS back everything past the stack (int 21h/4Ah) -------
         mov     es,[psp_seg]            ; es = block to resize (PSP)
         mov     bx,__prog_paras         ; bx = paragraphs PSP..stack top
-        mov     ah,4Ah                  ; int 21h/4Ah: resize the block
-        int     21h                     ; resize; always shrinks, cannot fail
+        mov     ah,DOS_RESIZE           ; int 21h/4Ah: resize the block
+        int     DOS_INT                    ; resize; always shrinks, cannot fail
         push    ds                      ; es = DGROUP again
         pop     es
         xor     eax,eax                 ; the 32-bit registers start clean
@@ -76,15 +77,15 @@ PROC    _start NEAR
         xor     esi,esi
         xor     edi,edi
         call    dword cxx_start         ; eax = cxx_start()
-        mov     ah,4Ch                  ; exit(al)
-        int     21h
+        mov     ah,DOS_EXIT             ; exit(al)
+        int     DOS_INT
 
 @@not386:
         mov     dx,msg386               ; ds:dx = "$"-terminated message
-        mov     ah,9                    ; int 21h/09h: print string
-        int     21h                     ; print it (text mode untouched)
-        mov     ax,4CFFh                ; errorlevel 255
-        int     21h
+        mov     ah,DOS_PRINT            ; int 21h/09h: print string
+        int     DOS_INT                    ; print it (text mode untouched)
+        mov     ax,DOS_EXIT*AH_UNIT+ERRORLEVEL_FAIL ; errorlevel 255
+        int     DOS_INT
 ENDP    _start
 
 ; int 24h (plat::begin hooks it): DOS asks Abort, Retry, Ignore or Fail for
@@ -99,7 +100,7 @@ PROC    asm_crit_isr NEAR
         mov     ax,di                   ; asm_crit_code = di & 0xFF
         mov     [asm_crit_code],al
         pop     ds                      ; ds back
-        mov     al,3                    ; return FAIL to DOS
+        mov     al,CRIT_FAIL            ; return FAIL to DOS
         iret
 ENDP    asm_crit_isr
 
@@ -119,43 +120,48 @@ ENDP    asm_crit_isr
 STRUC FaultFrame                        ; the stack as dispatch sees it
 .es             dw ?                    ; the interrupted code's es, ds
 .ds             dw ?
-.regs           dd 8 dup (?)            ; its pushad
+.regs           dd PUSHAD_REGS dup (?) ; its pushad
 .vector         dw ?                    ; the entry's vector number
 .ip             dw ?                    ; what the CPU pushed: ip, cs, flags
 .cs             dw ?
 .flags          dw ?
 ENDS FaultFrame
+STRUC FaultArgs                         ; fault_action's arguments as pushed
+.vector         dd ?
+.in_service     dd ?
+.code           dd ?
+ENDS FaultArgs
 
 PROC    asm_divide_isr NEAR             ; int 0: divide error
-        push    0                       ; vector 0
+        push    VEC_DIVIDE              ; vector 0
         jmp     short dispatch
 ENDP    asm_divide_isr
 PROC    asm_step_isr NEAR               ; int 1: single step (TF)
-        push    1                       ; vector 1
+        push    VEC_STEP                ; vector 1
         jmp     short dispatch
 ENDP    asm_step_isr
 PROC    asm_break3_isr NEAR             ; int 3: INT3 breakpoint
-        push    3                       ; vector 3
+        push    VEC_BREAKPOINT          ; vector 3
         jmp     short dispatch
 ENDP    asm_break3_isr
 PROC    asm_bound_isr NEAR              ; int 5: BOUND, or Print Screen
-        push    5                       ; vector 5
+        push    VEC_BOUND               ; vector 5
         jmp     short dispatch
 ENDP    asm_bound_isr
 PROC    asm_opcode_isr NEAR             ; int 6: invalid opcode
-        push    6                       ; vector 6
+        push    VEC_OPCODE              ; vector 6
         jmp     short dispatch
 ENDP    asm_opcode_isr
 PROC    asm_nofpu_isr NEAR              ; int 7: coprocessor not available
-        push    7                       ; vector 7
+        push    VEC_NO_FPU              ; vector 7
         jmp     short dispatch
 ENDP    asm_nofpu_isr
 PROC    asm_stack_isr NEAR              ; int 0Ch: stack fault, or IRQ 4
-        push    0Ch                     ; vector 0Ch
+        push    VEC_STACK               ; vector 0Ch
         jmp     short dispatch
 ENDP    asm_stack_isr
 PROC    asm_gp_isr NEAR                 ; int 0Dh: segment overrun, or IRQ 5
-        push    0Dh                     ; vector 0Dh
+        push    VEC_SEGMENT             ; vector 0Dh
         jmp     short dispatch
 ENDP    asm_gp_isr
 
@@ -174,12 +180,12 @@ PROC    dispatch NEAR
         mov     cx,FAULT_CODE_LEN       ; memcpy(fault_code, cs:ip, 16)
         rep     movsb
         mov     ds,[word cs:fault_dgroup] ; ds = DGROUP
-        mov     al,0Bh                  ; OCW3: read the in-service register
-        out     20h,al
-        in      al,20h                  ; al = master ISR
+        mov     al,PIC_READ_ISR         ; OCW3: read the in-service register
+        out     PIC_MASTER,al
+        in      al,PIC_MASTER                 ; al = master ISR
         movzx   ebx,al                  ; ebx = in_service
-        mov     al,0Ah                  ; OCW3: back to the request register
-        out     20h,al
+        mov     al,PIC_READ_IRR         ; OCW3: back to the request register
+        out     PIC_MASTER,al
         movzx   eax,[word bp+FaultFrame.vector] ; eax = vector
         mov     dx,ds                   ; ss:esp = dispatch_stack's top
         mov     ss,dx
@@ -191,7 +197,7 @@ PROC    dispatch NEAR
         push    ebx
         push    eax
         call    dword fault_action      ; al = 1: a fault, 0: not ours (near: this segment)
-        add     esp,12                  ; drop the arguments
+        add     esp,FaultArgs_size      ; drop the arguments
         pop     ecx                     ; ecx = vector
         mov     ss,[cs:dispatch_ss]     ; back on the interrupted stack
         mov     esp,[cs:dispatch_esp]
@@ -199,13 +205,13 @@ PROC    dispatch NEAR
         test    al,al                   ; a fault (a C++ bool: al only)?
         jnz     short @@fault
         mov     bx,cx                   ; chain_to = fault_old[vector]
-        shl     bx,2                    ;   (4 bytes a vector)
+        shl     bx,DWORD_SHIFT          ;   (4 bytes a vector)
         mov     eax,[fault_old+bx]      ;   (ds = DGROUP still)
         mov     [cs:chain_to],eax
         pop     es                      ; the registers as they were
         pop     ds
         popad
-        add     sp,2                    ; drop the vector: the CPU's frame
+        add     sp,WORD_BYTES           ; drop the vector: the CPU's frame
         jmp     far [cs:chain_to]       ; the old handler, as if called
 @@fault:
         movzx   ebx,[word bp+FaultFrame.ip] ; ebx = ip
@@ -230,13 +236,13 @@ PROC    fault NEAR
         push    ebx                     ; cpu_fault(vector, cs, ip)'s
         push    edx                     ;   arguments, pushed now
         push    ecx
-        in      al,64h                  ; a byte the keyboard controller
+        in      al,KEYBOARD_STATUS                 ; a byte the keyboard controller
         test    al,1                    ;   holds (int 9 faulted before its
         jz      short @@eoi             ;   in al,60h) would keep IRQ 1 off
-        in      al,60h                  ;   for good: read it, dropped
-@@eoi:  mov     dx,0A0h                 ; the slave's IRQs first (IRQ 2,
+        in      al,KEYBOARD_DATA                 ;   for good: read it, dropped
+@@eoi:  mov     dx,PIC_SLAVE                ; the slave's IRQs first (IRQ 2,
         call    end_in_service          ;   their cascade, is the master's)
-        mov     dx,20h                  ; then the master's
+        mov     dx,PIC_MASTER           ; then the master's
         call    end_in_service
         cld                             ; DF = 0 for C++
         xor     ebp,ebp                 ; ebp = 0
@@ -253,11 +259,11 @@ ENDP    fault
 ; (60h + n) for each IRQ n its in-service register holds, then OCW3 0Ah
 ; (read the request register) as the BIOS leaves it
 PROC    end_in_service NEAR
-        mov     al,0Bh                  ; OCW3: read the in-service register
+        mov     al,PIC_READ_ISR         ; OCW3: read the in-service register
         out     dx,al
         in      al,dx                   ; cl = in-service bits
         mov     cl,al
-        mov     ah,60h                  ; ah = specific EOI for IRQ 0 (of 8)
+        mov     ah,PIC_EOI_IRQ          ; ah = specific EOI for IRQ 0 (of 8)
 @@bit:  test    cl,cl                   ; while (bits)
         jz      short @@done
         test    cl,1                    ;   if (bit 0) EOI that IRQ
@@ -267,7 +273,7 @@ PROC    end_in_service NEAR
 @@next: shr     cl,1                    ;   bits >>= 1, the next IRQ
         inc     ah
         jmp     short @@bit
-@@done: mov     al,0Ah                  ; OCW3: read the request register
+@@done: mov     al,PIC_READ_IRR         ; OCW3: read the request register
         out     dx,al
         RET
 ENDP    end_in_service
@@ -289,21 +295,21 @@ PROC    asm_fault_install
         mov     [word es:fault_dgroup],ds
         mov     si,fault_list           ; si = {vector, entry} pairs
 @@next: mov     al,[si]                 ; al = vector (FFh: the end)
-        cmp     al,0FFh
+        cmp     al,VEC_LIST_END
         je      short @@done
-        mov     ah,35h                  ; es:bx = its handler now
-        int     21h
+        mov     ah,DOS_GET_VECTOR       ; es:bx = its handler now
+        int     DOS_INT
         movzx   di,al                   ; fault_old[vector] = es:bx
-        shl     di,2
+        shl     di,DWORD_SHIFT
         mov     [word fault_old+di],bx
-        mov     [word fault_old+di+2],es
-        mov     dx,[si+1]               ; ds:dx = the entry
+        mov     [word fault_old+di+WORD_BYTES],es
+        mov     dx,[si+FaultEntry.entry] ; ds:dx = the entry
         push    ds
         mov     ds,cx
-        mov     ah,25h                  ; int 21h/25h: set the vector
-        int     21h
+        mov     ah,DOS_SET_VECTOR       ; int 21h/25h: set the vector
+        int     DOS_INT
         pop     ds
-        add     si,3                    ; the next pair
+        add     si,FaultEntry_size      ; the next pair
         jmp     short @@next
 @@done: RET
 ENDP    asm_fault_install
@@ -313,19 +319,19 @@ PROC    asm_fault_restore
         USES    esi, edi
         mov     si,fault_list           ; si = {vector, entry} pairs
 @@next: mov     al,[si]                 ; al = vector (FFh: the end)
-        cmp     al,0FFh
+        cmp     al,VEC_LIST_END
         je      short @@done
         movzx   di,al                   ; di = 4 * vector
-        shl     di,2
+        shl     di,DWORD_SHIFT
         cmp     [dword fault_old+di],0  ; never hooked, or given back?
         je      short @@skip
         push    ds
         lds     dx,[fault_old+di]       ; ds:dx = the old handler
-        mov     ah,25h                  ; int 21h/25h: set the vector
-        int     21h
+        mov     ah,DOS_SET_VECTOR       ; int 21h/25h: set the vector
+        int     DOS_INT
         pop     ds
         mov     [dword fault_old+di],0  ; given back once
-@@skip: add     si,3                    ; the next pair
+@@skip: add     si,FaultEntry_size      ; the next pair
         jmp     short @@next
 @@done: RET
 ENDP    asm_fault_restore
@@ -333,41 +339,45 @@ ENDP    asm_fault_restore
 ; [[noreturn]] void asm_exit(int code)  -- after plat::die closed services
 PROC    asm_exit code:dword
         mov     eax,[code]              ; al = code
-        mov     ah,4Ch                  ; int 21h/4Ch: exit(al)
-        int     21h                     ; exit(al)
+        mov     ah,DOS_EXIT             ; int 21h/4Ch: exit(al)
+        int     DOS_INT                    ; exit(al)
 ENDP    asm_exit
 
 dgroup_seg dw   0                       ; DGROUP paragraph, for ISRs
 
         DATASEG
 psp_seg dw      0                       ; the program's PSP
-asm_crit_code db 0FFh                   ; the last int 24h's error code (FFh: none)
-msg386  db      'RAYCASTR needs a 386 or better.', 13, 10, '$'
+asm_crit_code db CRIT_NONE               ; the last int 24h's error code (FFh: none)
+msg386  db      'RAYCASTR needs a 386 or better.', CR, LF, '$'
 
 ; (in DGROUP: the code segment is full; the entries' offsets are in the
 ; variants segment)
-fault_list      db 00h                  ; {vector, entry}, FFh at the end
+STRUC FaultEntry                        ; one pair of fault_list
+.vector         db ?
+.entry          dw ?
+ENDS FaultEntry
+fault_list      db VEC_DIVIDE                 ; {vector, entry}, FFh at the end
                 dw asm_divide_isr
-                db 01h
+                db VEC_STEP
                 dw asm_step_isr
-                db 03h
+                db VEC_BREAKPOINT
                 dw asm_break3_isr
-                db 05h
+                db VEC_BOUND
                 dw asm_bound_isr
-                db 06h
+                db VEC_OPCODE
                 dw asm_opcode_isr
-                db 07h
+                db VEC_NO_FPU
                 dw asm_nofpu_isr
-                db 0Ch
+                db VEC_STACK
                 dw asm_stack_isr
-                db 0Dh
+                db VEC_SEGMENT
                 dw asm_gp_isr
-                db 0FFh
-fault_old       dd 0Eh dup (0)          ; the old handler of vectors 0..0Dh
+                db VEC_LIST_END
+fault_old       dd VEC_SEGMENT+1 dup (0) ; the old handler of vectors 0..0Dh
 
         UDATASEG
 fault_code      db FAULT_CODE_LEN dup (?) ; the bytes at the interrupted cs:ip
-dispatch_stack  db 512 dup (?)          ; fault_action's stack
+dispatch_stack  db FAULT_STACK_BYTES dup (?) ; fault_action's stack
 dispatch_top:                           ; its top
 
         END

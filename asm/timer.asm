@@ -6,6 +6,8 @@
 ; ticks * 65536 + (65536 - count) is a clock of 1193182 Hz.  Mode 3 is put
 ; back on restore.
         INCLUDE "tasm.inc"
+        INCLUDE "pc.inc"                ; DOS_INT VEC_TIMER PIT_* ...
+        INCLUDE "layout.inc"            ; DOS_GET_VECTOR DOS_SET_VECTOR
         IDEAL
         P386
 
@@ -38,18 +40,18 @@ ENDP    timer_isr
 ; extern "C" void asm_timer_install(void)
 PROC    asm_timer_install
         USES    ebx, es
-        mov     ax,3508h                ; es:bx = old int 8
-        int     21h
+        mov     ax,DOS_GET_VECTOR*AH_UNIT+VEC_TIMER ; es:bx = old int 8
+        int     DOS_INT
         mov     [word cs:old08],bx      ; old08 = es:bx
-        mov     [word cs:old08+2],es
+        mov     [word cs:old08+WORD_BYTES],es
         push    ds
         push    cs
         pop     ds
         mov     dx,timer_isr            ; ds:dx = our handler
-        mov     ax,2508h
-        int     21h                     ; set int 8
+        mov     ax,DOS_SET_VECTOR*AH_UNIT+VEC_TIMER
+        int     DOS_INT                 ; set int 8
         pop     ds
-        mov     al,34h                  ; counter 0, mode 2 (rate generator)
+        mov     al,PIT_MODE2            ; counter 0, mode 2 (rate generator)
         call    set_pit
         RET
 ENDP    asm_timer_install
@@ -60,11 +62,11 @@ PROC    asm_timer_restore
         je      short @@done
         push    ds
         lds     dx,[cs:old08]           ; ds:dx = BIOS handler
-        mov     ax,2508h
-        int     21h                     ; set int 8
+        mov     ax,DOS_SET_VECTOR*AH_UNIT+VEC_TIMER
+        int     DOS_INT                 ; set int 8
         pop     ds
         mov     [dword cs:old08],0      ; restore only once
-        mov     al,36h                  ; counter 0, mode 3 (square wave)
+        mov     al,PIT_MODE3            ; counter 0, mode 3 (square wave)
         call    set_pit
 @@done: RET
 ENDP    asm_timer_restore
@@ -75,17 +77,17 @@ PROC    asm_pit_clock
 @@again:
         mov     ecx,[dword timer_ticks] ; t0 = timer_ticks
         xor     al,al                   ; latch counter 0
-        out     43h,al
-        in      al,40h                  ; count low byte
+        out     PIT_COMMAND,al
+        in      al,PIT_COUNTER0                  ; count low byte
         mov     ah,al
-        in      al,40h                  ; count high byte
+        in      al,PIT_COUNTER0                  ; count high byte
         xchg    al,ah                   ; ax = count (0 means 65536)
         mov     edx,[dword timer_ticks] ; a tick between the reads?
         cmp     edx,ecx
         jne     short @@again           ; then read again
         neg     ax                      ; ax = 65536 - count (mod 65536)
         movzx   eax,ax
-        shl     ecx,16                  ; eax = t0 * 65536 + (65536 - count)
+        shl     ecx,WORD_BITS           ; eax = t0 * 65536 + (65536 - count)
         add     eax,ecx
         RET                             ; return eax
 ENDP    asm_pit_clock
@@ -94,10 +96,10 @@ ENDP    asm_pit_clock
 PROC    set_pit NEAR
         pushf
         cli
-        out     43h,al                  ; counter 0, low+high byte, mode
+        out     PIT_COMMAND,al                  ; counter 0, low+high byte, mode
         xor     al,al
-        out     40h,al                  ; divisor low  = 0
-        out     40h,al                  ; divisor high = 0 (65536)
+        out     PIT_COUNTER0,al                  ; divisor low  = 0
+        out     PIT_COUNTER0,al                  ; divisor high = 0 (65536)
         popf
         RET
 ENDP    set_pit

@@ -3,17 +3,18 @@
 ; distance and the store of a Slice.  Each file expands the ones it uses
 ; with its own scratch (far_entry, slice_ptr), so no variable is shared
 ; between two variants.
+        INCLUDE "pc.inc"                ; WORD_BYTES ...
 
 ; The near entry %1 (in .text) for the FAR PROC %2 (in the variants segment,
 ; CODESEG variants, src/dos/raycastr.ld: the paragraphs right after .text,
 ; __variants_paras from CS): it calls %2 far, the arguments in place.  The
-; file has far_entry dw 2 dup (?).
+; file has far_entry dd ?.
 %macro NEAR_ENTRY 2
 PROC    %1
         mov     [word far_entry],%2     ; far_entry = CS + __variants_paras : %2
         mov     ax,cs
         add     ax,__variants_paras
-        mov     [word far_entry+2],ax
+        mov     [word far_entry+WORD_BYTES],ax
         call    far [far_entry]         ; %2(the same arguments)
         RET
 ENDP    %1

@@ -17,11 +17,12 @@ constexpr int VIEW_Y = GAME_VIEW ? 40 : (SCREEN_H - VIEW_H) / 2;
 constexpr int FACE_W = 50, FACE_H = 45, FACE_FRAMES = 5;
 constexpr int FACE_X = 266, FACE_Y = 133;
 
-constexpr int MAP_CELLS = 64;           // map is 64 x 64 cells
-constexpr int CELL = 64;                // a cell is 64 units
-constexpr int WORLD = MAP_CELLS * CELL; // 4096 units a side
-constexpr int STYLES = 16;              // wall styles 1..16
-constexpr int TEX = 64;                 // textures are 64 x 64
+constexpr int MAP_BITS = 6, CELL_BITS = 6, TEX_BITS = 6; // log2 of the three below
+constexpr int MAP_CELLS = 1 << MAP_BITS;                 // map is 64 x 64 cells
+constexpr int CELL = 1 << CELL_BITS;                     // a cell is 64 units
+constexpr int WORLD = MAP_CELLS * CELL;                  // 4096 units a side
+constexpr int STYLES = 16;                               // wall styles 1..16
+constexpr int TEX = 1 << TEX_BITS;                       // textures are 64 x 64
 
 // Angles: 1/4 degree units, 1440 a turn; 0 faces east, angles grow south.
 constexpr int ANGLES = 1440;

@@ -3,6 +3,7 @@
 // layout.inc, which tools/layout prints from the C++ headers for each EXE
 // (cmake/dos.cmake, docs/asm.md); src/dos/routines.cpp asserts the layout.
 #pragma once
+#include "game/keys.h"
 #include "render/draw.h"
 #include "render/present.h"
 #include "variants/variants.h"
@@ -22,8 +23,8 @@ void asm_input_restore();
 void asm_timer_install();
 void asm_timer_restore();
 u32 asm_pit_clock();
-extern volatile u8 kb_state[256];
-extern volatile u8 kb_hit[256];
+extern volatile u8 kb_state[key::CODES];
+extern volatile u8 kb_hit[key::CODES];
 extern volatile u8 kb_break;
 extern volatile u32 timer_ticks;
 // asm/cast.asm, asm/draw.asm, asm/present.asm: the inner loops

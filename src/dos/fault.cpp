@@ -29,9 +29,9 @@ FAR_CODE bool is_bound(const u8 *code)
 extern "C" FAR_CODE bool fault_action(u32 vector, u32 in_service, const u8 *code)
 {
     switch (vector) {
-    case 0x05: return is_bound(code);
-    case 0x0C: return !(in_service & 0x10);
-    case 0x0D: return !(in_service & 0x20);
+    case VEC_BOUND: return is_bound(code);
+    case VEC_STACK: return !(in_service & 1u << (VEC_STACK - IRQ_VECTOR));
+    case VEC_SEGMENT: return !(in_service & 1u << (VEC_SEGMENT - IRQ_VECTOR));
     default: return true; // 0, 1, 3, 6, 7: nothing else uses them
     }
 }
@@ -39,14 +39,14 @@ extern "C" FAR_CODE bool fault_action(u32 vector, u32 in_service, const u8 *code
 const char *fault_name(u32 vector)
 {
     switch (vector) {
-    case 0x00: return "divide error";
-    case 0x01: return "single-step trap (int 1)";
-    case 0x03: return "breakpoint (int 3)";
-    case 0x05: return "BOUND range exceeded";
-    case 0x06: return "invalid opcode";
-    case 0x07: return "coprocessor not available (int 7)";
-    case 0x0C: return "stack fault (int 0Ch)";
-    case 0x0D: return "segment overrun (int 0Dh)";
+    case VEC_DIVIDE: return "divide error";
+    case VEC_STEP: return "single-step trap (int 1)";
+    case VEC_BREAKPOINT: return "breakpoint (int 3)";
+    case VEC_BOUND: return "BOUND range exceeded";
+    case VEC_OPCODE: return "invalid opcode";
+    case VEC_NO_FPU: return "coprocessor not available (int 7)";
+    case VEC_STACK: return "stack fault (int 0Ch)";
+    case VEC_SEGMENT: return "segment overrun (int 0Dh)";
     default: return "exception";
     }
 }

@@ -4,6 +4,7 @@
 #include "base/exitcode.h"
 #include "dos/asm.h"
 #include "dos/fault.h"
+#include "dos/pc.h"
 #include "game/keys.h"
 
 namespace plat {
@@ -30,7 +31,7 @@ i32 failed(u16 ax)
 {
     if (ax != 83) return -(i32)ax;
     u8 code = asm_crit_code;
-    asm_crit_code = 0xFF;
+    asm_crit_code = CRIT_NONE;
     return code == 0 || code == 2 || code == 0x0A ? -(i32)(19 + code) : ERR_CRITICAL;
 }
 
@@ -163,7 +164,7 @@ Vec saved_1b, saved_23, saved_24;
 
 Vec get_vector(u8 n)
 {
-    u16 ax = (u16)(0x3500 | n), bx, seg;
+    u16 ax = (u16)(DOS_GET_VECTOR << 8 | n), bx, seg;
     __asm__ volatile("pushw %%es\n\tint $0x21\n\tmovw %%es, %%cx\n\tpopw %%es"
                      : "+a"(ax), "=b"(bx), "=c"(seg)
                      :
@@ -175,7 +176,7 @@ void set_vector(u8 n, Vec v)
 {
     __asm__ volatile("pushw %%ds\n\tmovw %%cx, %%ds\n\tint $0x21\n\tpopw %%ds"
                      :
-                     : "a"((u16)(0x2500 | n)), "c"(v.seg), "d"(v.off)
+                     : "a"((u16)(DOS_SET_VECTOR << 8 | n)), "c"(v.seg), "d"(v.off)
                      : "memory");
 }
 
@@ -197,9 +198,9 @@ void give_back()
     u16 ax = 0x0B00;
     __asm__ volatile("int $0x21" : "+a"(ax) : : "memory", "cc");
     asm_fault_restore();
-    set_vector(0x1B, saved_1b);
-    set_vector(0x23, saved_23);
-    set_vector(0x24, saved_24);
+    set_vector(VEC_CTRL_BREAK, saved_1b);
+    set_vector(VEC_CTRL_C, saved_23);
+    set_vector(VEC_CRITICAL, saved_24);
     break_check(saved_break_check);
     set_bios8(BREAK_FLAG, (u8)((bios8(BREAK_FLAG) & 0x7F) | saved_break_flag));
     begun = false;
@@ -536,14 +537,14 @@ void fpu_restore(u16 control) { __asm__ volatile("fldcw %0" : : "m"(control)); }
 void begin()
 {
     if (begun) return;
-    saved_1b = get_vector(0x1B);
-    saved_23 = get_vector(0x23);
-    saved_24 = get_vector(0x24);
+    saved_1b = get_vector(VEC_CTRL_BREAK);
+    saved_23 = get_vector(VEC_CTRL_C);
+    saved_24 = get_vector(VEC_CRITICAL);
     u16 cs = code_seg();
     asm_fault_install();
-    set_vector(0x1B, Vec{(u16)(uptr)&asm_break_isr, cs});
-    set_vector(0x23, Vec{(u16)(uptr)&asm_break_isr, cs});
-    set_vector(0x24, Vec{(u16)(uptr)&asm_crit_isr, cs});
+    set_vector(VEC_CTRL_BREAK, Vec{(u16)(uptr)&asm_break_isr, cs});
+    set_vector(VEC_CTRL_C, Vec{(u16)(uptr)&asm_break_isr, cs});
+    set_vector(VEC_CRITICAL, Vec{(u16)(uptr)&asm_crit_isr, cs});
     saved_break_check = break_check(0);
     saved_break_flag = (u8)(bios8(BREAK_FLAG) & 0x80);
     set_bios8(BREAK_FLAG, (u8)(bios8(BREAK_FLAG) & 0x7F));

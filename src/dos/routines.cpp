@@ -2,6 +2,7 @@
 #include "dos/routines.h"
 #include "dos/asm.h"
 #include "dos/fault.h"
+#include "dos/pc.h"
 #include "dos/scale.h"
 #include "game/keys.h"
 #include "platform.h"

@@ -117,8 +117,8 @@ RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 an
 
 i32 corrected_distance(const TrigTables AUX *t, fix16_16 length, int column)
 {
-    i64 perp = (i64)length * t->view_cos[column]; // 16.16 x 2.30
-    i32 d = (i32)((perp + ((i64)1 << 45)) >> 46); // rounded units
+    i64 perp = (i64)length * t->view_cos[column];            // 16.16 x 2.30
+    i32 d = (i32)((perp + DISTANCE_HALF) >> DISTANCE_SHIFT); // rounded units
     if (d < MIN_DISTANCE) return MIN_DISTANCE;
     return d >= MAX_DISTANCE ? MAX_DISTANCE - 1 : d;
 }

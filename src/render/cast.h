@@ -20,8 +20,9 @@ struct AxisHit {
 // end of that face below -- the own cross exactly on the line -- where it
 // is the face's last unit, TEX - 1, never the next face's 0.
 // A walk's 16.16 cross coordinate at or beyond it (unsigned) has left the map.
-constexpr u32 CROSS_LIMIT = (u32)WORLD << 16;
-constexpr fix16_16 CELL_FRACTION = ((fix16_16)CELL << 16) - 1; // the 16.16 bits below a grid line
+constexpr u32 CROSS_LIMIT = (u32)WORLD << FIX16_BITS;
+constexpr fix16_16 CELL_FRACTION = ((fix16_16)CELL << FIX16_BITS) - 1; // the 16.16 bits below a grid line
+constexpr int CROSS_CELL_SHIFT = FIX16_BITS + CELL_BITS;               // a 16.16 cross >> 22: its cell
 inline u8 face_column(fix16_16 walked, fix16_16 bias)
 {
     fix16_16 own = walked - bias;
@@ -46,7 +47,10 @@ struct RayHit {
 RayHit cast_ray(const WallMaps *w, const TrigTables AUX *t, i32 x, i32 y, i32 angle);
 
 // Perpendicular distance of a ray for view column i, rounded and clamped to
-// MIN_DISTANCE..MAX_DISTANCE-1 as the height tables need.
+// MIN_DISTANCE..MAX_DISTANCE-1 as the height tables need: a 16.16 length
+// times a 2.30 cosine is a 64-bit product with DISTANCE_SHIFT fraction bits.
+constexpr int DISTANCE_SHIFT = FIX16_BITS + FIX30_BITS;
+constexpr i64 DISTANCE_HALF = (i64)1 << (DISTANCE_SHIFT - 1);
 i32 corrected_distance(const TrigTables AUX *t, fix16_16 length, int column);
 
 struct Slice {

@@ -26,6 +26,7 @@ constexpr int WALL_KINDS = 4;
 // 15 and the distances from 2048 on (/SELFTEST draws them).
 constexpr int LIGHT_LEVELS = 16; // levels 0..15 from distances 0..2047; farther: 16
 constexpr u8 LIGHT_SHIFT = 7;
+constexpr int LIGHT_STEP = 1 << LIGHT_SHIFT; // units of distance a level
 constexpr u8 NO_LIGHT_SHIFT = 13;
 constexpr int LIGHT_ROWS = LIGHT_LEVELS + 2;
 constexpr u32 LIGHT_BYTES = LIGHT_ROWS * 256;

@@ -30,5 +30,5 @@ inline u32 div_64_32(u64 n, u32 d) { return divmod_64_32(n, d).q; }
 inline i32 perp_units(u32 length, fix2_30 cosine)
 {
     i64 perp = (i64)length * cosine;
-    return fits32((perp + ((i64)1 << 45)) >> 46);
+    return fits32((perp + DISTANCE_HALF) >> DISTANCE_SHIFT);
 }

@@ -19,7 +19,7 @@ u32 div_round(u64 num, u64 den, int frac)
 }
 
 // The nearest quarter degree of 4 * pov + offset (+ 1/2) in fine units.
-i32 fine_to_quarter(i32 a) { return ((a + 2) >> 2) % ANGLES; }
+i32 fine_to_quarter(i32 a) { return ((a + (1 << (FINE_BITS - 1))) >> FINE_BITS) % ANGLES; }
 } // namespace
 
 void build_fine(FineTables AUX *f)

@@ -23,7 +23,8 @@ extern const char *const PRECISION_NAMES[PRECISIONS];     // "seed", "fine", "dd
 bool precision_by_name(const char *name, Precision *out); // case-insensitive
 
 // ---- fine: 1/16 degree, 5760 a turn; entry k stands for (k + 1/2) / 16 degrees.
-constexpr i32 FINE_ANGLES = 4 * ANGLES, FINE_Q = FINE_ANGLES / 4;
+constexpr int FINE_BITS = 2; // fine units a quarter degree: 1 << FINE_BITS
+constexpr i32 FINE_ANGLES = ANGLES << FINE_BITS, FINE_Q = FINE_ANGLES / 4;
 struct FineTables {
     fix12_20 tan_q[FINE_Q];   // tan((k + 1/2) / 16 deg), k = 0..1439 (first quadrant)
     fix12_20 sec_q[FINE_Q];   // 1 / cos((k + 1/2) / 16 deg)
