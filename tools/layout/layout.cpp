@@ -181,6 +181,7 @@ int main(int argc, char **argv)
              "sizeof(TrigTables::sine[0])");
     constant("TRIG_SHIFT", __builtin_ctz(sizeof(TrigTables::sine[0])), "  its log2",
              "__builtin_ctz(sizeof(TrigTables::sine[0]))");
+    constant("CROSS_LIMIT_TOP", CROSS_LIMIT_TOP, "CROSS_LIMIT >> 24: cross >> 24 below it is inside");
     constant("TEXTURE_BYTES", TEXTURE_BYTES, "one texture");
     // The colormap and the lit drawer's column buffer (FRAME, 16 bits); with
     // LIGHT_IN_DGROUP (320x160) the colormap is light_dgroup instead.
