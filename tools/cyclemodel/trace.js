@@ -89,7 +89,9 @@ async function trace({ exe, data, args, map, mode, skip = 0, frames = 1, every =
     const reading = read(path.join(dir, "LOGCPU.TXT"), agg, { mode, frames, onProgress, resume }, timeoutMs);
     line(bp);
     if (mode === "frames") {
-      for (let i = 0; i <= skip; i++) await nextFrame(tmux, keys, i > 0);
+      // each stop checked at render_frame's own address, as sample's are
+      const atBp = new RegExp(`CS=${seg} +EIP=${agg.markAddr.toString(16).toUpperCase().padStart(8, "0")}`);
+      for (let i = 0; i <= skip; i++) await nextFrame(tmux, keys, i > 0, atBp);
       line("BPDEL *");
     }
     line(LOGL);
@@ -266,6 +268,9 @@ function read(fifo, agg, { mode, frames, onProgress, resume }, timeoutMs) {
       const ins = parseLine(text);
       if (!ins) return;
       const isMark = ins.cs === agg.progCS && ins.ip === agg.markAddr;
+      // A window starts at its first mark: an interrupt taken as the log
+      // starts runs first, and its instructions are no frame.
+      if (mode === "frames" && !isMark && agg.marks === 0) return;
       if (mode === "startup" && isMark) { agg.finish(); return finish(); }
       if (mode === "frames" && isMark && agg.marks === frames) { agg.finish(); return finish(); }
       agg.feed(ins);
