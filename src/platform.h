@@ -78,7 +78,7 @@ u32 ticks(); // 18.2 Hz since timer_open
 // The mouse through its driver (int 33h); no vector is hooked.
 bool mouse_open();  // a driver answered the reset; false: none (host: none)
 i32 mouse_motion(); // horizontal mickeys since the last call, right > 0; 0 without a driver
-u32 clock();        // 1193182 Hz (PIT) since timer_open, for stage timing
+u32 clock();        // 1193182 Hz (PIT) since timer_open: stage timing, play's movement
 
 // ---- the machine ------------------------------------------------------------
 bool has_fpu(); // a 387 (or 287) answers FNINIT/FNSTSW
