@@ -49,9 +49,9 @@ const CASES = [
 ];
 
 const CTRL = 341, SHIFT = 340, PAUSE = 284, C = 67;     // GLFW codes
-// Held until the program's message shows the break was seen (the emulated
-// keyboard repeats a key its int 9 was not there yet to see).
-const chord = (key, why) => [{ press: CTRL }, { hold: key, shows: "stopped by Ctrl-Break", why }, { release: CTRL }];
+// Held until the program's message shows the break was seen, pressed again
+// after every picture: on a busy host the chord can land as int 9 is hooked.
+const chord = (key, why) => [{ chord: [CTRL, key], shows: "stopped by Ctrl-Break", why }];
 // The title line is printed before the scene loads, its scene name after.
 const LOADING = { waitFor: "RAYCASTR 1.0: DATA\\DEMO.SCN", why: "the program started loading" };
 

@@ -36,7 +36,7 @@ async function runDosbox074(opts) {
     const what = { step: null, ended: false };   // the key script's wait, for the messages
     const seen = () => (what.step ? `the key script waited for ${what.step}; ` : "") + `seen so far:\n${readLog(dir)}`;
     const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, seen, x && x.display);
-    run.done.finally(() => { what.ended = true; }).catch(() => {});
+    run.done.then((log) => { what.output = log; }, () => {}).finally(() => { what.ended = true; });
     const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN, what).catch((e) => { run.kill(); throw e; });
     const [log] = await Promise.all([run.done, played]);
     const raw = readLog(dir);

@@ -137,6 +137,7 @@ class Session {
       if ("press" in s) this.ci.sendKeyEvent(keyCode(s.press), true);
       else if ("release" in s) this.ci.sendKeyEvent(keyCode(s.release), false);
       else if ("tap" in s) this.tap(keyCode(s.tap));
+      else if ("chord" in s) await this.chord(s);
       else if ("hold" in s) await this.hold(s);
       else if ("wait" in s) await sleep(s.wait);
       else if ("waitFor" in s) await this.until(s, `"${s.waitFor}" in the console`, () => this.seen(s.waitFor));
@@ -157,6 +158,28 @@ class Session {
   tap(code) {
     this.ci.sendKeyEvent(code, true);
     this.ci.sendKeyEvent(code, false);
+  }
+
+  // The keys pressed in order and held until the console shows s.shows,
+  // released in reverse and pressed again after every new picture: a chord
+  // that reached the BIOS just before the program hooked int 9 is flushed
+  // there (its Ctrl make with it, which a repeat of the last key would not
+  // bring back), and the program reads Ctrl as held.
+  async chord(s) {
+    const codes = s.chord.map(keyCode);
+    const press = () => { for (const c of codes) this.ci.sendKeyEvent(c, true); };
+    const release = () => { for (const c of [...codes].reverse()) this.ci.sendKeyEvent(c, false); };
+    press();
+    let frames = this.picture.frames;
+    try {
+      await this.until(s, `"${s.shows}" in the console`, () => {
+        if (this.seen(s.shows)) return true;
+        if (this.picture.frames !== frames) { frames = this.picture.frames; release(); press(); }
+        return false;
+      });
+    } finally {
+      release();
+    }
   }
 
   // Held until the program showed it took effect: `views` changed pictures

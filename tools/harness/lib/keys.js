@@ -2,6 +2,7 @@
 // emulator, starting when the batch is about to run the program.  Keys are
 // GLFW codes or the names below.
 //   {"press": K} {"release": K} {"tap": K} (press and release)
+//   {"chord": [K, ...], "shows": "text"} (held until the text shows, pressed again after every picture)
 //   {"hold": K, "views": N | "faces": N | "shows": "text" | "ms": N}
 //   {"waitFor": "text"} {"waitFile": "NAME"} {"waitVideo": "640x400"}
 //   {"waitDrawn": true} {"waitViews": N} {"waitFaces": N} {"waitFrames": N}
@@ -34,7 +35,7 @@ function keyCode(k) {
   throw new Error(`unknown key: ${k} (names: ${Object.keys(KEY_CODES).join(" ")}, A-Z, 0-9)`);
 }
 
-const STEP_KINDS = ["press", "release", "tap", "hold", "wait", "waitFor", "waitFile", "waitVideo", "waitDrawn",
+const STEP_KINDS = ["press", "release", "tap", "chord", "hold", "wait", "waitFor", "waitFile", "waitVideo", "waitDrawn",
   "waitViews", "waitFaces", "waitFrames", "shot", "mouse"];
 const HOLD_UNTIL = ["views", "faces", "shows", "ms"];
 const WAIT_BOUND_MS = 120000;
@@ -47,6 +48,8 @@ function checkScript(script) {
     if ("hold" in step && HOLD_UNTIL.filter((k) => k in step).length > 1)
       throw new Error(`a hold ends on one of ${HOLD_UNTIL.join(", ")}: ${JSON.stringify(step)}`);
     for (const k of ["press", "release", "tap", "hold"]) if (k in step) keyCode(step[k]);
+    if ("chord" in step && !("shows" in step && Array.isArray(step.chord))) throw new Error(`a chord is a list of keys with "shows": ${JSON.stringify(step)}`);
+    for (const k of step.chord ?? []) keyCode(k);
   }
   return script;
 }

@@ -29,8 +29,21 @@ function missingTools() {
   return ["Xvfb", "xdotool"].filter((t) => spawnSync("sh", ["-c", `command -v ${t}`]).status !== 0);
 }
 
-// Starts Xvfb on the first free display (-displayfd reports its number).
-function startXvfb() {
+// Starts Xvfb on the first free display (-displayfd reports its number)
+// and returns once the display answers a client: with other work on the
+// machine DOSBox, started at the report alone, once said "Couldn't open X11
+// display".
+async function startXvfb() {
+  const x = await spawnXvfb();
+  const deadline = Date.now() + 60000;     // an end to a server that never answers, no speed guess
+  while (spawnSync("xdotool", ["getdisplaygeometry"], { env: { ...process.env, DISPLAY: x.display } }).status !== 0) {
+    if (Date.now() > deadline) { x.stop(); throw new Error(`Xvfb ${x.display} reported ready and never took a client`); }
+    await sleep(100);
+  }
+  return x;
+}
+
+function spawnXvfb() {
   return new Promise((resolve, reject) => {
     const x = spawn("Xvfb", ["-displayfd", "3", "-screen", "0", "800x600x24", "-nolisten", "tcp"],
       { stdio: ["ignore", "ignore", "pipe", "pipe"] });
@@ -83,7 +96,7 @@ function windowSize(xdo, win) {
 // Polls ok() until it holds; DOSBox exiting first (what.ended) is an error.
 async function until(ok, what) {
   while (!ok()) {
-    if (what.ended) throw new Error(`DOSBox exited while the key script waited for ${what.step}`);
+    if (what.ended) throw new Error(`DOSBox exited while the key script waited for ${what.step}; its output:\n${what.output ?? ""}`);
     await sleep(100);
   }
 }
