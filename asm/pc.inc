@@ -31,26 +31,40 @@ DOS_INT         EQU 21h                 ; the DOS services' interrupt
 DOS_PUTCHAR     EQU 02h                 ; print dl
 DOS_PRINT       EQU 09h                 ; print the '$'-terminated string at ds:dx
 DOS_KEEP        EQU 31h                 ; stay resident: al = errorlevel, dx = paragraphs
-DOS_CREATE      EQU 3Ch                 ; create a file
-DOS_OPEN        EQU 3Dh                 ; open a file (al = mode)
-DOS_CLOSE       EQU 3Eh                 ; close a handle
 DOS_RESIZE      EQU 4Ah                 ; resize the block at es to bx paragraphs
 DOS_EXIT        EQU 4Ch                 ; exit with errorlevel al
 DOS_LIST_OF_LISTS EQU 52h               ; es:bx = DOS's list of lists
-DOS_CREATE_NEW  EQU 5Bh                 ; create a file that must not exist
 DOS_ERR_DENIED  EQU 5                   ; error: access denied
-DOS_ERR_FAIL24  EQU 83                  ; error: failed on int 24h
-CRIT_FAIL       EQU 3                   ; int 24h's answer: fail the call
-CRIT_DEVICE_WRITE EQU 3                 ; int 24h ah bits 1-2 ... (write to a device)
+CRIT_FAIL       EQU 3                   ; int 24h's answer (AL): fail the call
+CRIT_WRITE      EQU 01h                 ; int 24h's AH: a write
+CRIT_DIRECTORY  EQU 04h                 ;   in the directory area
+CRIT_ALLOW_FRI  EQU 38h                 ;   Fail, Retry and Ignore allowed
 ERRORLEVEL_FAIL EQU 0FFh                ; the errorlevel of a refused start
 AH_UNIT         EQU 100h                ; ax = ah * AH_UNIT + al
-PSP_TAIL_LEN    EQU 80h                 ; the PSP's command tail: its length byte
-PSP_TAIL        EQU 81h                 ;   then its text
 PSP_ORG         EQU 100h                ; a .COM program starts at PSP:100h
 PARA_BYTES      EQU 16                  ; bytes a paragraph
 PARA_SHIFT      EQU 4                   ; log2 PARA_BYTES
+LOL_FIRST_MCB   EQU -2                  ; the list of lists' word before es:bx: the first MCB
+STRUC Mcb                               ; a DOS memory control block
+.type           db ?                    ; 'M', or 'Z' for the last
+.owner          dw ?                    ; its PSP, 0: free
+.size           dw ?                    ; paragraphs after the MCB
+ENDS Mcb
+
+; ---- text ---------------------------------------------------------------
 CR              EQU 13                  ; carriage return
 LF              EQU 10                  ; line feed
+CASE_BIT        EQU 20h                 ; a letter's bit: set lower case, clear upper case
+BYTE_MASK       EQU 0FFh                ; a byte of ones
+NIBBLE_BITS     EQU 4                   ; bits a hex digit
+NIBBLE_MASK     EQU 0Fh                 ; a byte's low hex digit
+
+; ---- the emulator tests' resident programs (tests/emu/crit.asm, refuse.asm)
+; int 21h AX = TSR_QUERY * AH_UNIT + id asks the resident copy, which
+; answers AX = id * AH_UNIT + id (DOS has no function FBh)
+TSR_QUERY       EQU 0FBh
+CRIT_ID         EQU 24h                 ; CRIT.COM's id
+REFUSE_ID       EQU 25h                 ; REFUSE.COM's id
 
 ; ---- interrupt vectors --------------------------------------------------
 VEC_TIMER       EQU 08h                 ; IRQ 0: the PIT's channel 0
@@ -58,9 +72,9 @@ VEC_KEYBOARD    EQU 09h                 ; IRQ 1: the keyboard
 VEC_VIDEO       EQU 10h                 ; the BIOS video services
 VEC_LIST_END    EQU 0FFh                ; the end of a list of vectors
 VEC_SLOTS       EQU 0Eh                 ; vectors 0..0Dh: the CPU's a fault list holds
-VIDEO_GET_MODE  EQU 0Fh                 ; int 10h: al = mode, bh = page
 KEYBOARD_DATA   EQU 60h                 ; port: the keyboard controller's data
 KEYBOARD_STATUS EQU 64h                 ; port: its status, bit 0: a byte waits
+VEC_DOS         EQU DOS_INT             ; the DOS services' vector
 
 ; ---- the 8259 PICs ------------------------------------------------------
 PIC_MASTER      EQU 20h                 ; the master's command port
@@ -75,12 +89,5 @@ PIT_COUNTER0    EQU 40h                 ; port: counter 0
 PIT_COMMAND     EQU 43h                 ; port: the mode command
 PIT_MODE2       EQU 34h                 ; counter 0, low+high byte, mode 2 (rate generator)
 PIT_MODE3       EQU 36h                 ; counter 0, low+high byte, mode 3 (square wave)
-
-; ---- the BIOS data area, segment 40h ------------------------------------
-BIOS_DATA       EQU 40h                 ; its segment
-BIOS_KB_FLAGS   EQU 17h                 ; shift flags
-BIOS_KB_HEAD    EQU 1Ah                 ; type-ahead buffer head
-BIOS_KB_TAIL    EQU 1Ch                 ;   and tail
-BIOS_KB_FLAGS3  EQU 96h                 ; E0/E1 flags
 
 %endif

@@ -87,7 +87,7 @@ check() {
   for f in "$@"; do
     local code
     code=$(code_of "$f")
-    hits=$(case $f in */tests/emu/*) ;; *) bare_numbers <<<"$code" "$f" "$macros" ;; esac)
+    hits=$(bare_numbers <<<"$code" "$f" "$macros")
     if [ -n "$hits" ]; then
       while IFS= read -r h; do
         echo "$f:${h%%:*}: bare number ${h#*: } (a name from layout.inc or asm/pc.inc, docs/asm.md): $(sed -n "${h%%:*}p" "$f" | sed 's/^[[:space:]]*//')"

@@ -4,6 +4,7 @@
 #include "game/game.h"
 #include "platform.h"
 #include "dos/asm.h"
+#include "dos/pc.h"
 #include "dos/routines.h"
 
 static char tail[128];
@@ -13,9 +14,9 @@ int dos_main()
 {
     plat::bind_aux(Far{psp_seg, 0});
     const u8 AUX *psp = (const u8 AUX *)0;
-    u8 n = psp[0x80]; // tail length, then the text
+    u8 n = psp[PSP_TAIL_LEN]; // tail length, then the text
     if (n > 126) n = 126;
-    for (u8 i = 0; i < n; ++i) tail[i] = (char)psp[0x81 + i];
+    for (u8 i = 0; i < n; ++i) tail[i] = (char)psp[PSP_TAIL + i];
     tail[n] = 0;
 
     int argc = 0;

@@ -29,7 +29,7 @@ u16 near_off(const void *p) { return (u16)(uptr)p; }
 // is the extended error: 0 write-protected, 2 not ready, 0Ah write fault).
 i32 failed(u16 ax)
 {
-    if (ax != 83) return -(i32)ax;
+    if (ax != DOS_ERR_CRITICAL) return -(i32)ax;
     u8 code = asm_crit_code;
     asm_crit_code = CRIT_NONE;
     return code == 0 || code == 2 || code == 0x0A ? -(i32)(19 + code) : ERR_CRITICAL;
@@ -46,42 +46,31 @@ u8 inb(u16 port)
     return v;
 }
 
-// The BIOS data area, segment 40h.
+// The BIOS data area, segment BIOS_DATA (40h).
 u16 bios16(u16 off)
 {
     u16 v;
-    __asm__ volatile("pushw %%es\n\tpushw $0x40\n\tpopw %%es\n\tmovw %%es:(%1), %0\n\tpopw %%es"
+    __asm__ volatile("pushw %%es\n\tpushw %2\n\tpopw %%es\n\tmovw %%es:(%1), %0\n\tpopw %%es"
                      : "=r"(v)
-                     : "b"(off)
+                     : "b"(off), "i"(BIOS_DATA)
                      : "memory");
     return v;
 }
 void set_bios16(u16 off, u16 v)
 {
-    __asm__ volatile("pushw %%es\n\tpushw $0x40\n\tpopw %%es\n\tmovw %0, %%es:(%1)\n\tpopw %%es"
+    __asm__ volatile("pushw %%es\n\tpushw %2\n\tpopw %%es\n\tmovw %0, %%es:(%1)\n\tpopw %%es"
                      :
-                     : "r"(v), "b"(off)
+                     : "r"(v), "b"(off), "i"(BIOS_DATA)
                      : "memory");
 }
 u8 bios8(u16 off) { return (u8)bios16(off); }
 void set_bios8(u16 off, u8 v)
 {
-    __asm__ volatile("pushw %%es\n\tpushw $0x40\n\tpopw %%es\n\tmovb %0, %%es:(%1)\n\tpopw %%es"
+    __asm__ volatile("pushw %%es\n\tpushw %2\n\tpopw %%es\n\tmovb %0, %%es:(%1)\n\tpopw %%es"
                      :
-                     : "q"(v), "b"(off)
+                     : "q"(v), "b"(off), "i"(BIOS_DATA)
                      : "memory");
 }
-
-enum : u16 {
-    KB_FLAGS = 0x17,
-    KB_FLAGS2 = 0x18,
-    KB_HEAD = 0x1A,
-    KB_TAIL = 0x1C,
-    BREAK_FLAG = 0x71,
-    KB_START = 0x80,
-    KB_END = 0x82,
-    KB_FLAGS3 = 0x96
-};
 
 bool begun;
 u8 saved_break_check, saved_break_flag;
@@ -244,7 +233,7 @@ i32 file_open(const char *name)
 
 i32 file_create(const char *name)
 {
-    Regs r{0x3C00, 0, 0, near_off(name)};
+    Regs r{DOS_CREATE << 8, 0, 0, near_off(name)};
     return dos(r) ? r.ax : failed(r.ax);
 }
 
@@ -253,7 +242,7 @@ i32 file_create(const char *name)
 // directory has no free entry; a missing directory is "path not found".
 i32 file_create_new(const char *name)
 {
-    Regs r{0x5B00, 0, 0, near_off(name)};
+    Regs r{DOS_CREATE_NEW << 8, 0, 0, near_off(name)};
     if (dos(r)) return r.ax;
     i32 e = failed(r.ax);
     return e == ERR_NOT_FOUND || e == ERR_DENIED ? ERR_DIR_FULL : e;
@@ -273,7 +262,7 @@ i32 file_write(i32 h, const void *buf, u16 n)
 
 i32 file_close(i32 h)
 {
-    Regs r{0x3E00, (u16)h, 0, 0};
+    Regs r{DOS_CLOSE << 8, (u16)h, 0, 0};
     return dos(r) ? 0 : failed(r.ax);
 }
 
@@ -351,7 +340,7 @@ bool video_open()
                      : "ecx", "edx", "esi", "edi", "memory", "cc");
     u8 active = (u8)bx;
     if ((u8)ax != 0x1A || (active != 7 && active != 8)) return false;
-    ax = 0x0F00; // current mode -> al
+    ax = VIDEO_GET_MODE << 8; // current mode -> al
     __asm__ volatile("pushl %%ebp\n\tint $0x10\n\tpopl %%ebp"
                      : "+a"(ax)
                      :

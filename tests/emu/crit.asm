@@ -9,36 +9,40 @@
 ;            answer (AL); Fail (3) gives CF = 1, AX = 83 (fail on int 24h),
 ;            anything else CF = 1, AX = 5.
 ;   CRIT     with CRIT resident: prints "CRIT calls=nn answer=aa" (hex)
-; nasm -t -f bin: TASM IDEAL operands, @@ labels; a .COM file.
-        ORG     100h                    ; a .COM program starts at PSP:100h
+; nasm -t -f bin: TASM IDEAL operands, @@ labels; a .COM file.  The
+; numbers: layout.inc (the EXE's object directory) and asm/pc.inc.
+        INCLUDE "tasm.inc"              ; the prelude's macros (no code)
+        INCLUDE "layout.inc"            ; DOS_GET_VECTOR VEC_CRITICAL DOS_CREATE ...
+        INCLUDE "pc.inc"                ; DOS_INT DOS_PRINT PSP_ORG ...
+        ORG     PSP_ORG                 ; a .COM program starts at PSP:100h
         jmp     install
 
 old21   dd      0                       ; DOS's int 21h
 calls   db      0                       ; int 24h calls made
-answer  db      0FFh                    ; the last one's AL (FFh: none)
+answer  db      CRIT_NONE               ; the last one's AL (FFh: none)
 code    dw      0                       ; DI for int 24h
-device  dw      0FFFFh,0FFFFh,0         ; a block device header: next, attribute 0
+device  dw      WORD_MASK,WORD_MASK,0   ; a block device header: next, attribute 0
         dw      0,0                     ;   strategy, interrupt
         db      1,0,0,0,0,0,0,0         ;   one unit
 
 ; int 21h: a create on A: fails through int 24h; AX = FB24h asks the counts
-int21:  cmp     ax,0FB24h               ; the query?
+int21:  cmp     ax,TSR_QUERY*AH_UNIT+CRIT_ID ; the query?
         je      short @@query
-        cmp     ah,3Ch                  ; create or create-new?
+        cmp     ah,DOS_CREATE           ; create or create-new?
         je      short @@create
-        cmp     ah,5Bh
+        cmp     ah,DOS_CREATE_NEW
         je      short @@create
 @@dos:  jmp     far [cs:old21]          ; everything else: DOS (16:16)
 @@query:
         mov     bl,[cs:calls]           ; bl = calls, bh = answer
         mov     bh,[cs:answer]
-        mov     ax,2424h                ; ax = 2424h: resident
+        mov     ax,CRIT_ID*AH_UNIT+CRIT_ID ; ax = 2424h: resident
         iret
 @@create:
         push    bx
         mov     bx,dx                   ; ds:bx = the path
         mov     bl,[bx]                 ; bl = its first letter
-        or      bl,20h                  ; lower case
+        or      bl,CASE_BIT             ; lower case
         cmp     bl,'a'                  ; not A:? to DOS
         pop     bx
         jne     short @@dos
@@ -49,77 +53,77 @@ int21:  cmp     ax,0FB24h               ; the query?
         mov     bp,cs                   ; bp:si = the device header
         mov     si,device
         mov     di,[cs:code]            ; di = the critical error code
-        mov     ax,3D00h                ; ah = write, directory, F/R/I; al = A:
-        int     24h                     ; ask the program's handler
+        mov     ax,(CRIT_WRITE+CRIT_DIRECTORY+CRIT_ALLOW_FRI)*AH_UNIT ; ah = write, directory, F/R/I; al = A:
+        int     VEC_CRITICAL            ; ask the program's handler
         mov     [cs:answer],al          ; answer = al
-        cmp     al,3                    ; Fail?
-        mov     ax,83                   ; ax = 83: fail on int 24h
+        cmp     al,CRIT_FAIL            ; Fail?
+        mov     ax,DOS_ERR_CRITICAL     ; ax = 83: fail on int 24h
         je      short @@failed
-        mov     ax,5                    ; else 5: access denied
+        mov     ax,DOS_ERR_DENIED       ; else 5: access denied
 @@failed:
         pop     di
         pop     si
         pop     bp
         sti                             ; IF = 1, CF = 1 in the caller's flags
         stc
-        retf    2                       ; iret without the old flags
+        retf    WORD_BYTES              ; iret without the old flags
 
 ; ---- not resident: install, or print the resident copy's counts ----------
 install:
-        mov     ax,0FB24h               ; resident already?
-        int     21h
-        cmp     ax,2424h
+        mov     ax,TSR_QUERY*AH_UNIT+CRIT_ID ; resident already?
+        int     DOS_INT
+        cmp     ax,CRIT_ID*AH_UNIT+CRIT_ID
         je      short @@report
-        mov     al,[80h]                ; a digit after "CRIT "?
-        cmp     al,2
+        mov     al,[PSP_TAIL_LEN]       ; a digit after "CRIT "?
+        cmp     al,PSP_TAIL+1-PSP_TAIL+1 ;   (the tail " c": its digit at PSP_TAIL + 1)
         jb      short @@hook
-        mov     al,[82h]                ; al = the digit
+        mov     al,[PSP_TAIL+1]         ; al = the digit
         sub     al,'0'
         mov     [byte code],al          ; code = digit
-@@hook: mov     ax,3521h                ; old21 = int 21h vector
-        int     21h
+@@hook: mov     ax,DOS_GET_VECTOR*AH_UNIT+VEC_DOS ; old21 = int 21h vector
+        int     DOS_INT
         mov     [word old21],bx
-        mov     [word old21+2],es
+        mov     [word old21+WORD_BYTES],es
         mov     dx,int21                ; int 21h = int21
-        mov     ax,2521h
-        int     21h
+        mov     ax,DOS_SET_VECTOR*AH_UNIT+VEC_DOS
+        int     DOS_INT
         mov     dx,installed
-        mov     ah,9
-        int     21h                     ; print "CRIT installed"
-        mov     dx,install+15           ; keep PSP..install, in paragraphs
-        shr     dx,4
-        mov     ax,3100h                ; int 21h/31h: stay resident
-        int     21h
+        mov     ah,DOS_PRINT
+        int     DOS_INT                     ; print "CRIT installed"
+        mov     dx,install+PARA_BYTES-1 ; keep PSP..install, in paragraphs
+        shr     dx,PARA_SHIFT
+        mov     ax,DOS_KEEP*AH_UNIT     ; int 21h/31h: stay resident
+        int     DOS_INT
 @@report:
         push    bx
         mov     dx,callsmsg
-        mov     ah,9
-        int     21h                     ; "CRIT calls="
+        mov     ah,DOS_PRINT
+        int     DOS_INT                     ; "CRIT calls="
         pop     bx
         push    bx
         mov     al,bl
         call    hex2                    ; nn
         mov     dx,answermsg
-        mov     ah,9
-        int     21h                     ; " answer="
+        mov     ah,DOS_PRINT
+        int     DOS_INT                     ; " answer="
         pop     bx
         mov     al,bh
         call    hex2                    ; aa
         mov     dx,crlf
-        mov     ah,9
-        int     21h
-        mov     ax,4C00h
-        int     21h
+        mov     ah,DOS_PRINT
+        int     DOS_INT
+        mov     ax,DOS_EXIT*AH_UNIT
+        int     DOS_INT
 
 ; hex2: print al as two hex digits
 hex2:   push    ax
-        shr     al,4
+        shr     al,NIBBLE_BITS
         call    put_hex_digit           ; high nibble
         pop     ax
         jmp     put_hex_digit           ; low nibble (its RET is ours)
         INCLUDE "hexdigit.inc"
 
-installed: db   'CRIT installed',13,10,'$'
+installed: db   'CRIT installed',CR,LF,'$'
 callsmsg:  db   'CRIT calls=$'
 answermsg: db   ' answer=$'
-crlf:      db   13,10,'$'
+crlf:      db   CR,LF,'$'

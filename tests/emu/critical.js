@@ -12,20 +12,11 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const fs = require("fs");
-const os = require("os");
-const path = require("path");
-const { execFileSync } = require("child_process");
 const { harness, paths } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
 const { attack } = require("./observed");
-
-function critCom() {
-  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "crit-")), "CRIT.COM");
-  execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "crit.asm"), "-o", out]);
-  return fs.readFileSync(out);
-}
+const { dosCom } = require("./nasm");
 
 // DOSBox-X reports the text screen's size only once it draws a frame of it:
 // the final screenshot waits 300 ms after the batch's end.
@@ -37,7 +28,7 @@ const CASES = [
 ];
 
 test("critical", async (t) => {
-  const exist = Buffer.alloc(480, 7), crit = critCom();
+  const exist = Buffer.alloc(480, 7), crit = dosCom("crit", paths().exe);
   for (const c of CASES)
     await t.test(`critical error ${c.code}`, () => attack(`int 24h with code ${c.code} (CRIT.COM), -ro image`,
       "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {

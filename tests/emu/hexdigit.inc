@@ -1,14 +1,14 @@
 ; hexdigit.inc -- the probes' one hex digit (crit.asm, vectors.asm):
 ; put_hex_digit prints al's low nibble as '0'..'9', 'A'..'F' through DOS
-; (int 21h, ah = 2).  Clobbers ax, dl.
+; (int 21h, ah = 2).  Clobbers ax, dl.  Needs pc.inc.
 put_hex_digit:
-        and     al,0Fh                  ; the low nibble
+        and     al,NIBBLE_MASK          ; the low nibble
         add     al,'0'                  ; '0'..'9'
         cmp     al,'9'
         jbe     short put_hex_out
-        add     al,7                    ; 'A'..'F'
+        add     al,'A'-'9'-1            ; 'A'..'F'
 put_hex_out:
         mov     dl,al
-        mov     ah,2
-        int     21h                     ; putchar(digit)
+        mov     ah,DOS_PUTCHAR
+        int     DOS_INT                    ; putchar(digit)
         ret

@@ -6,24 +6,17 @@
 // left behind shows there).  withProbe(opts) runs it around the program;
 // probed(r) gives the lines; checkProbe compares them.
 "use strict";
-const fs = require("fs");
-const os = require("os");
-const path = require("path");
-const { execFileSync } = require("child_process");
 const { harness } = require("./common");
+const { dosCom } = require("./nasm");
 
 let com = null;
-function vecCom() {
-  if (!com) {
-    const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "vec-")), "VEC.COM");
-    execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "vectors.asm"), "-o", out]);
-    com = fs.readFileSync(out);
-  }
+function vecCom(exe) {
+  if (!com) com = dosCom("vectors", exe);
   return com;
 }
 
 function withProbe(opts) {
-  return { ...opts, files: [...(opts.files ?? []), { path: "VEC.COM", contents: vecCom() }],
+  return { ...opts, files: [...(opts.files ?? []), { path: "VEC.COM", contents: vecCom(opts.exe) }],
     before: [...(opts.before ?? []), "VEC.COM"], then: ["VEC.COM", ...(opts.then ?? [])] };
 }
 

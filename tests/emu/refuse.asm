@@ -8,8 +8,12 @@
 ;                 of a path whose first letter is A, or a close of a handle
 ;                 that a create-new (5Bh) of such a path returned.
 ;   REFUSE        with REFUSE resident: prints "REFUSE calls=nn refused=rr"
-; nasm -t -f bin: TASM IDEAL operands, @@ labels; a .COM file.
-        ORG     100h                    ; a .COM program starts at PSP:100h
+; nasm -t -f bin: TASM IDEAL operands, @@ labels; a .COM file.  The
+; numbers: layout.inc (the EXE's object directory) and asm/pc.inc.
+        INCLUDE "tasm.inc"              ; the prelude's macros (no code)
+        INCLUDE "layout.inc"            ; DOS_GET_VECTOR VEC_CRITICAL DOS_CREATE ...
+        INCLUDE "pc.inc"                ; DOS_INT DOS_PRINT PSP_ORG ...
+        ORG     PSP_ORG                 ; a .COM program starts at PSP:100h
         jmp     install
 
 old21   dd      0                       ; DOS's int 21h
@@ -18,21 +22,21 @@ first   db      0                       ; calls first..last fail
 last    db      0
 calls   db      0                       ; calls about A: seen
 refused db      0                       ; calls failed
-handle  dw      0FFFFh                  ; the last create-new on A:'s handle
+handle  dw      WORD_MASK               ; the last create-new on A:'s handle
 
 ; int 21h: count the calls of func about A:, fail first..last of them
-int21:  cmp     ax,0FB25h               ; the query?
+int21:  cmp     ax,TSR_QUERY*AH_UNIT+REFUSE_ID ; the query?
         je      short @@query
-        cmp     ah,5Bh                  ; a create-new: note its handle
+        cmp     ah,DOS_CREATE_NEW       ; a create-new: note its handle
         je      short @@create
         cmp     ah,[cs:func]            ; not the function refused? to DOS
         jne     short @@dos
-        cmp     ah,3Eh                  ; a close: of the handle noted?
+        cmp     ah,DOS_CLOSE            ; a close: of the handle noted?
         je      short @@close
         push    bx                      ; a delete or rename: of A:?
         mov     bx,dx
         mov     bl,[bx]                 ; bl = the path's first letter
-        or      bl,20h                  ; lower case
+        or      bl,CASE_BIT             ; lower case
         cmp     bl,'a'
         pop     bx
         jne     short @@dos
@@ -50,22 +54,22 @@ int21:  cmp     ax,0FB25h               ; the query?
         ja      short @@pass
         pop     ax
         inc     [byte cs:refused]       ; ++refused
-        mov     ax,5                    ; ax = 5: access denied
+        mov     ax,DOS_ERR_DENIED       ; ax = 5: access denied
         sti                             ; IF = 1, CF = 1 in the caller's flags
         stc
-        retf    2                       ; iret without the old flags
+        retf    WORD_BYTES              ; iret without the old flags
 @@pass: pop     ax
 @@dos:  jmp     far [cs:old21]          ; everything else: DOS (16:16)
 @@query:
         mov     bl,[cs:calls]           ; bl = calls, bh = refused
         mov     bh,[cs:refused]
-        mov     ax,2525h                ; ax = 2525h: resident
+        mov     ax,REFUSE_ID*AH_UNIT+REFUSE_ID ; ax = 2525h: resident
         iret
 @@create:
         push    bx                      ; of a path on A:?
         mov     bx,dx
         mov     bl,[bx]                 ; bl = the path's first letter
-        or      bl,20h
+        or      bl,CASE_BIT
         cmp     bl,'a'
         pop     bx
         jne     short @@dos
@@ -75,21 +79,21 @@ int21:  cmp     ax,0FB25h               ; the query?
         mov     [cs:handle],ax
         sti                             ; IF = 1, CF = 0 in the caller's flags
         clc
-        retf    2
+        retf    WORD_BYTES              ; iret without the old flags
 @@cfail:
         sti                             ; IF = 1, CF = 1 in the caller's flags
         stc
-        retf    2
+        retf    WORD_BYTES              ; iret without the old flags
 
 ; ---- not resident: install, or print the resident copy's counts ----------
 install:
-        mov     ax,0FB25h               ; resident already?
-        int     21h
-        cmp     ax,2525h
+        mov     ax,TSR_QUERY*AH_UNIT+REFUSE_ID ; resident already?
+        int     DOS_INT
+        cmp     ax,REFUSE_ID*AH_UNIT+REFUSE_ID
         je      short @@report
-        mov     si,82h                  ; "f n m" after "REFUSE "
+        mov     si,PSP_TAIL+1           ; "f n m" after "REFUSE "
         call    hexdig                  ; func = two hex digits
-        shl     al,4
+        shl     al,NIBBLE_BITS
         mov     ah,al
         call    hexdig
         or      al,ah
@@ -102,59 +106,59 @@ install:
         lodsb                           ; last = digit
         sub     al,'0'
         mov     [last],al
-        mov     ax,3521h                ; old21 = int 21h vector
-        int     21h
+        mov     ax,DOS_GET_VECTOR*AH_UNIT+VEC_DOS ; old21 = int 21h vector
+        int     DOS_INT
         mov     [word old21],bx
-        mov     [word old21+2],es
+        mov     [word old21+WORD_BYTES],es
         mov     dx,int21                ; int 21h = int21
-        mov     ax,2521h
-        int     21h
+        mov     ax,DOS_SET_VECTOR*AH_UNIT+VEC_DOS
+        int     DOS_INT
         mov     dx,installed
-        mov     ah,9
-        int     21h                     ; print "REFUSE installed"
-        mov     dx,install+15           ; keep PSP..install, in paragraphs
-        shr     dx,4
-        mov     ax,3100h                ; int 21h/31h: stay resident
-        int     21h
+        mov     ah,DOS_PRINT
+        int     DOS_INT                     ; print "REFUSE installed"
+        mov     dx,install+PARA_BYTES-1 ; keep PSP..install, in paragraphs
+        shr     dx,PARA_SHIFT
+        mov     ax,DOS_KEEP*AH_UNIT     ; int 21h/31h: stay resident
+        int     DOS_INT
 @@report:
         push    bx
         mov     dx,callsmsg
-        mov     ah,9
-        int     21h                     ; "REFUSE calls="
+        mov     ah,DOS_PRINT
+        int     DOS_INT                     ; "REFUSE calls="
         pop     bx
         push    bx
         mov     al,bl
         call    hex2                    ; nn
         mov     dx,refusedmsg
-        mov     ah,9
-        int     21h                     ; " refused="
+        mov     ah,DOS_PRINT
+        int     DOS_INT                     ; " refused="
         pop     bx
         mov     al,bh
         call    hex2                    ; rr
         mov     dx,crlf
-        mov     ah,9
-        int     21h
-        mov     ax,4C00h
-        int     21h
+        mov     ah,DOS_PRINT
+        int     DOS_INT
+        mov     ax,DOS_EXIT*AH_UNIT
+        int     DOS_INT
 
 ; hexdig: al = the hex digit at [si] (0-9, A-F), si + 1
 hexdig: lodsb
         sub     al,'0'
-        cmp     al,9
+        cmp     al,'9'-'0'
         jbe     short @@done
-        and     al,0DFh                 ; 'A'-'0' ... upper case
-        sub     al,7
+        and     al,BYTE_MASK-CASE_BIT   ; 'A'-'0' ... upper case
+        sub     al,'A'-'9'-1
 @@done: ret
 
 ; hex2: print al as two hex digits
 hex2:   push    ax
-        shr     al,4
+        shr     al,NIBBLE_BITS
         call    put_hex_digit           ; high nibble
         pop     ax
         jmp     put_hex_digit           ; low nibble (its RET is ours)
         INCLUDE "hexdigit.inc"
 
-installed:  db  'REFUSE installed',13,10,'$'
+installed:  db  'REFUSE installed',CR,LF,'$'
 callsmsg:   db  'REFUSE calls=$'
 refusedmsg: db  ' refused=$'
-crlf:       db  13,10,'$'
+crlf:       db  CR,LF,'$'

@@ -14,20 +14,11 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const fs = require("fs");
-const os = require("os");
-const path = require("path");
-const { execFileSync } = require("child_process");
 const { harness, paths } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy, ROOT_ENTRIES } = require("./fat12");
 const { attack } = require("./observed");
-
-function refuseCom() {
-  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "refuse-")), "REFUSE.COM");
-  execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "refuse.asm"), "-o", out]);
-  return fs.readFileSync(out);
-}
+const { dosCom } = require("./nasm");
 
 const ARGS = "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX";
 const OLD = Buffer.alloc(480, 7);
@@ -60,7 +51,7 @@ function image(c) {
 const isPicture = (b) => b?.length > OLD.length && b[0] === 10 && b[b.length - 769] === 12;
 
 test("replace", async (t) => {
-  const refuse = refuseCom();
+  const refuse = dosCom("refuse", paths().exe);
   for (const c of CASES)
     await t.test(c.label, () => attack(c.label, ARGS, async (run) => {
       const r = await run(withProbe({ ...paths(), args: ARGS, cycles: "fixed 50000", timeoutMs: 60000, finalShot: true,

@@ -7,17 +7,8 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const fs = require("fs");
-const os = require("os");
-const path = require("path");
-const { execFileSync } = require("child_process");
 const { harness, paths } = require("./common");
-
-function vecCom() {
-  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "vec-")), "VEC.COM");
-  execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "vectors.asm"), "-o", out]);
-  return fs.readFileSync(out);
-}
+const { vecCom } = require("./probe");
 
 const CTRL = 341, PAUSE = 284;
 const CASES = [
@@ -29,7 +20,7 @@ const CASES = [
 ];
 
 test("vectors", async (t) => {
-  const files = [{ path: "VEC.COM", contents: vecCom() }];
+  const files = [{ path: "VEC.COM", contents: vecCom(paths().exe) }];
   for (const c of CASES) await t.test(c.label, async () => {
     const r = await harness.run({ ...paths(), args: c.args, cycles: "fixed 20000", timeoutMs: 60000, files,
       before: ["VEC.COM"], then: ["VEC.COM"], keys: c.keys });

@@ -248,6 +248,18 @@ int main(int argc, char **argv)
     constant("VEC_CTRL_C", VEC_CTRL_C, "DOS's Ctrl-C interrupt");
     constant("VEC_CRITICAL", VEC_CRITICAL, "DOS's critical error interrupt");
     constant("CRIT_NONE", CRIT_NONE, "asm_crit_code: no int 24h seen");
+    constant("DOS_CREATE", DOS_CREATE, "int 21h/3Ch: create a file");
+    constant("DOS_CLOSE", DOS_CLOSE, "int 21h/3Eh: close a handle");
+    constant("DOS_CREATE_NEW", DOS_CREATE_NEW, "int 21h/5Bh: create a file that must not exist");
+    constant("DOS_ERR_CRITICAL", DOS_ERR_CRITICAL, "DOS error: failed through int 24h");
+    constant("VIDEO_GET_MODE", VIDEO_GET_MODE, "int 10h/0Fh: al = the video mode");
+    constant("BIOS_DATA", BIOS_DATA, "the BIOS data area's segment");
+    constant("BIOS_KB_FLAGS", KB_FLAGS, "  the shift flags (and KB_FLAGS2 after)", "KB_FLAGS");
+    constant("BIOS_KB_HEAD", KB_HEAD, "  the key buffer's head", "KB_HEAD");
+    constant("BIOS_KB_TAIL", KB_TAIL, "  and tail", "KB_TAIL");
+    constant("BIOS_KB_FLAGS3", KB_FLAGS3, "  the E0/E1 flags", "KB_FLAGS3");
+    constant("PSP_TAIL_LEN", PSP_TAIL_LEN, "the PSP's command tail: its length byte");
+    constant("PSP_TAIL", PSP_TAIL, "  then its text");
     line("");
     line("; game/keys.h");
     constant("KEY_CODES", key::CODES, "entries of kb_state and kb_hit", "key::CODES");
