@@ -9,9 +9,10 @@
         PUBLIC  asm_present_plan
         PUBLIC  asm_present_view
 
-; asm_present_view's locals, below bp: mtop, and the end of plan->h.
+; asm_present_view's locals, below bp: mtop, the end of plan->h, m.
 MTOP        EQU 2                       ; [bp-MTOP] = mtop = (VIEW_H - m) >> 1
 STRIPS_END  EQU 4                       ; [bp-STRIPS_END] = &plan->h[PRESENT_STRIPS]
+BAND        EQU 6                       ; [bp-BAND] = m = plan->m, the band's rows
 
         CODESEG
 ; extern "C" void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst,
@@ -65,27 +66,31 @@ ENDP    asm_blit
 %endmacro
 
 ; One row of a strip: dst[x] = src[x] for its PRESENT_STRIP bytes, then
-; si, di to the next row.
+; si, di to the next row by ax = VIEW_W - PRESENT_STRIP and dx = SCREEN_W -
+; PRESENT_STRIP (two bytes each, not four with the immediates: on the SX
+; every byte is bus time).
 %macro STRIP_ROW 0
 %rep PRESENT_STRIP/4
         movsd                           ; dst[x] = src[x], 4 at a time
 %endrep
-        add     si,VIEW_W-PRESENT_STRIP ; next row
-        add     di,SCREEN_W-PRESENT_STRIP
+        add     si,ax                   ; next row
+        add     di,dx
 %endmacro
 
 ; Every strip's rows above (%1 = 1) or below (%1 = 0) the band, a strip
 ; of PRESENT_STRIP columns at a time: rows [top, mtop) or [mtop + m, top +
-; h) of strip g, h = plan->h[g] > m, top = (VIEW_H - h) >> 1.  dx = m; the
-; plan is in DGROUP (= SS), the frame holds mtop at bp - MTOP and
-; &plan->h[PRESENT_STRIPS] at bp - STRIPS_END.
+; h) of strip g, h = plan->h[g] > m, top = (VIEW_H - h) >> 1.  The plan
+; is in DGROUP (= SS), the frame holds mtop at bp - MTOP,
+; &plan->h[PRESENT_STRIPS] at bp - STRIPS_END and m at bp - BAND.
+; Clobbers dx.
 ; register map of the strips:
-;   ss:bx = &plan->h[g]    dx = m    ax = h, then the strip's column    cx = top, then rows, then pairs
+;   ss:bx = &plan->h[g]    ax = h, then the strip's column, then VIEW_W - PRESENT_STRIP
+;   cx = top, then rows, then pairs    dx = SCREEN_W - PRESENT_STRIP
 ;   ds:si = src row    es:di = dst row
 %macro STRIPS 1
         mov     bx,[plan]               ; bx = &plan->h[0] (g = 0)
 %%next: mov     al,[ss:bx]              ; h <= m: nothing above or below
-        cmp     al,dl
+        cmp     al,[bp-BAND]
         jbe     short %%skip
         xor     ah,ah                   ; ax = h
         mov     cx,VIEW_H               ; cx = top = (VIEW_H - h) >> 1
@@ -98,8 +103,8 @@ IF %1
         add     cx,[bp-MTOP]
 ELSE
         add     cx,ax                   ; cx = below = top + h - (mtop + m)
-        mov     ax,[bp-MTOP]               ; ax = mtop + m: the first row below
-        add     ax,dx
+        mov     ax,[bp-MTOP]            ; ax = mtop + m: the first row below
+        add     ax,[bp-BAND]
         sub     cx,ax
         imul    si,ax,VIEW_W            ; si, di: row mtop + m
         imul    di,ax,SCREEN_W
@@ -113,6 +118,8 @@ ENDIF
         add     di,ax
         test    cx,cx                   ; no rows: next strip
         jz      short %%skip
+        mov     ax,VIEW_W-PRESENT_STRIP ; the rows' strides less the strip
+        mov     dx,SCREEN_W-PRESENT_STRIP
         shr     cx,1                    ; cx = pairs of rows, CF = one row first
         jnc     short %%pair
         STRIP_ROW                       ; the odd row
@@ -122,7 +129,7 @@ ENDIF
         dec     cx                      ; one pair fewer
         jnz     %%pair
 %%skip: inc     bx                      ; ++g
-        cmp     bx,[bp-STRIPS_END]               ; g < PRESENT_STRIPS
+        cmp     bx,[bp-STRIPS_END]      ; g < PRESENT_STRIPS
         jb      %%next
 %endmacro
 
@@ -193,15 +200,16 @@ ENDP    asm_present_plan
 PROC    asm_present_view src:word, dst:word, plan:word
         USES    ebp, ebx, esi, edi, ds, es
         BPFRAME                         ; bp = sp: the arguments through bp
-        sub     sp,STRIPS_END           ; the two locals
-        mov     bx,[plan]               ; dx = m = plan->m
+        sub     sp,BAND                 ; the three locals
+        mov     bx,[plan]               ; dx = m = plan->m (kept)
         movzx   dx,[byte bx+PresentPlan.m]
+        mov     [bp-BAND],dx
         add     bx,PresentPlan.h+PRESENT_STRIPS ; the strips' end
         mov     [bp-STRIPS_END],bx
         mov     bx,VIEW_H               ; bx = mtop = (VIEW_H - m) >> 1
         sub     bx,dx
         shr     bx,1
-        mov     [bp-MTOP],bx               ; kept: mtop
+        mov     [bp-MTOP],bx            ; kept: mtop
         mov     ax,fs                   ; es = AUX, ds = FRAME
         mov     es,ax
         mov     ax,gs
@@ -212,6 +220,7 @@ PROC    asm_present_view src:word, dst:word, plan:word
         cmp     dx,VIEW_H               ; m == VIEW_H: every row goes whole
         jae     short @@whole
         STRIPS  1                       ; the rows above the band
+        mov     dx,[bp-BAND]            ; dx = m again
 @@whole:
         mov     bx,[bp-MTOP]               ; si, di: row mtop
         imul    si,bx,VIEW_W
