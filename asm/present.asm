@@ -4,15 +4,16 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; SCREEN_W VIEW_W VIEW_H PRESENT_STRIP(S), Slice, PresentPlan
+        INCLUDE "pc.inc"                ; WORD_BYTES DWORD_BYTES DWORD_SHIFT
 
         PUBLIC  asm_blit
         PUBLIC  asm_present_plan
         PUBLIC  asm_present_view
 
 ; asm_present_view's locals, below bp: mtop, the end of plan->h, m.
-MTOP        EQU 2                       ; [bp-MTOP] = mtop = (VIEW_H - m) >> 1
-STRIPS_END  EQU 4                       ; [bp-STRIPS_END] = &plan->h[PRESENT_STRIPS]
-BAND        EQU 6                       ; [bp-BAND] = m = plan->m, the band's rows
+MTOP        EQU WORD_BYTES              ; [bp-MTOP] = mtop = (VIEW_H - m) >> 1
+STRIPS_END  EQU 2*WORD_BYTES            ; [bp-STRIPS_END] = &plan->h[PRESENT_STRIPS]
+BAND        EQU STRIPS_END+WORD_BYTES   ; [bp-BAND] = m = plan->m, the band's rows
 
         CODESEG
 ; extern "C" void asm_blit(const u8 FRAME *src, u32 src_stride, u8 AUX *dst,
@@ -42,9 +43,9 @@ PROC    asm_blit src:word, src_stride:dword, dst:word, width:dword, rows:dword
 ;   ds:si = src row    es:di = dst row    bx = width
 ;   dx = src_stride - width    ax = SCREEN_W - width    bp = rows left
 @@row:  mov     cx,bx                   ; cx = width / 4 dwords
-        shr     cx,2
+        shr     cx,DWORD_SHIFT
         rep movsd                       ; dst[x] = src[x], 4 at a time
-        test    bl,2                    ; width & 2: one word more
+        test    bl,WORD_BYTES           ; width & 2: one word more
         jz      short @@odd
         movsw                           ; dst[x] = src[x], 2 bytes
 @@odd:  test    bl,1                    ; width & 1: one byte more
@@ -70,7 +71,7 @@ ENDP    asm_blit
 ; PRESENT_STRIP (two bytes each, not four with the immediates: on the SX
 ; every byte is bus time).
 %macro STRIP_ROW 0
-%rep PRESENT_STRIP/4
+%rep PRESENT_STRIP/DWORD_BYTES
         movsd                           ; dst[x] = src[x], 4 at a time
 %endrep
         add     si,ax                   ; next row
@@ -232,7 +233,7 @@ PROC    asm_present_view src:word, dst:word, plan:word
         jz      short @@below
 ; register map of the band:
 ;   ds:si = src row    es:di = dst row    ax = rows left
-@@row:  mov     cx,VIEW_W/4             ; one whole row
+@@row:  mov     cx,VIEW_W/DWORD_BYTES   ; one whole row
         rep movsd                       ; dst[x] = src[x], 4 at a time
         add     di,SCREEN_W-VIEW_W      ; dst += SCREEN_W (src is at the next row)
         dec     ax                      ; one row fewer
