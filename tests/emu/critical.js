@@ -12,15 +12,12 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const { harness, paths } = require("./common");
+const { harness, paths, SETTLE } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
 const { attack } = require("./observed");
 const { dosCom } = require("./nasm");
 
-// DOSBox-X reports the text screen's size only once it draws a frame of it:
-// the final screenshot waits 300 ms after the batch's end.
-const SETTLE = [{ waitFor: "@@END@@" }, { wait: 300 }];
 
 const CASES = [
   { code: 0, why: "disk write-protected" },
