@@ -18,7 +18,6 @@ const { floppy } = require("./fat12");
 const { attack } = require("./observed");
 const { dosCom } = require("./nasm");
 
-
 const CASES = [
   { code: 0, why: "disk write-protected" },
   { code: 2, why: "drive not ready" },
