@@ -122,7 +122,7 @@ ENDP    unhook
 ; extern "C" void asm_input_install(void)
 PROC    asm_input_install
         USES    ebx, esi
-        mov     al,VEC_CTRL_C                  ; Ctrl-C first: DOS must not kill us
+        mov     al,VEC_CTRL_C           ; Ctrl-C first: DOS must not kill us
         mov     dx,asm_break_isr
         mov     si,old23
         call    hook                    ; hook(23h, asm_break_isr, &old23)
@@ -157,8 +157,8 @@ old1B   dd      0                       ; previous int 1Bh handler
 old23   dd      0                       ; previous int 23h handler
 
         UDATASEG
-kb_state  db    KEY_CODES dup (?)             ; held keys, see keys.h
-kb_hit    db    KEY_CODES dup (?)             ; pressed since last asked
+kb_state  db    KEY_CODES dup (?)       ; held keys, see keys.h
+kb_hit    db    KEY_CODES dup (?)       ; pressed since last asked
 kb_break  db    ?                       ; Ctrl-Break / Ctrl-C seen
 kb_prefix db    ?                       ; 80h after an E0 byte
 kb_skip   db    ?                       ; Pause bytes matched so far (0: none)

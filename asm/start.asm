@@ -67,7 +67,7 @@ PROC    _start NEAR
         mov     es,[psp_seg]            ; es = block to resize (PSP)
         mov     bx,__prog_paras         ; bx = paragraphs PSP..stack top
         mov     ah,DOS_RESIZE           ; int 21h/4Ah: resize the block
-        int     DOS_INT                    ; resize; always shrinks, cannot fail
+        int     DOS_INT                 ; resize; always shrinks, cannot fail
         push    ds                      ; es = DGROUP again
         pop     es
         xor     eax,eax                 ; the 32-bit registers start clean
@@ -83,7 +83,7 @@ PROC    _start NEAR
 @@not386:
         mov     dx,msg386               ; ds:dx = "$"-terminated message
         mov     ah,DOS_PRINT            ; int 21h/09h: print string
-        int     DOS_INT                    ; print it (text mode untouched)
+        int     DOS_INT                 ; print it (text mode untouched)
         mov     ax,DOS_EXIT*AH_UNIT+ERRORLEVEL_FAIL ; errorlevel 255
         int     DOS_INT
 ENDP    _start
@@ -120,7 +120,7 @@ ENDP    asm_crit_isr
 STRUC FaultFrame                        ; the stack as dispatch sees it
 .es             dw ?                    ; the interrupted code's es, ds
 .ds             dw ?
-.regs           dd PUSHAD_REGS dup (?) ; its pushad
+.regs           dd PUSHAD_REGS dup (?)  ; its pushad
 .vector         dw ?                    ; the entry's vector number
 .ip             dw ?                    ; what the CPU pushed: ip, cs, flags
 .cs             dw ?
@@ -182,7 +182,7 @@ PROC    dispatch NEAR
         mov     ds,[word cs:fault_dgroup] ; ds = DGROUP
         mov     al,PIC_READ_ISR         ; OCW3: read the in-service register
         out     PIC_MASTER,al
-        in      al,PIC_MASTER                 ; al = master ISR
+        in      al,PIC_MASTER           ; al = master ISR
         movzx   ebx,al                  ; ebx = in_service
         mov     al,PIC_READ_IRR         ; OCW3: back to the request register
         out     PIC_MASTER,al
@@ -236,11 +236,11 @@ PROC    fault NEAR
         push    ebx                     ; cpu_fault(vector, cs, ip)'s
         push    edx                     ;   arguments, pushed now
         push    ecx
-        in      al,KEYBOARD_STATUS                 ; a byte the keyboard controller
+        in      al,KEYBOARD_STATUS      ; a byte the keyboard controller
         test    al,1                    ;   holds (int 9 faulted before its
         jz      short @@eoi             ;   in al,60h) would keep IRQ 1 off
-        in      al,KEYBOARD_DATA                 ;   for good: read it, dropped
-@@eoi:  mov     dx,PIC_SLAVE                ; the slave's IRQs first (IRQ 2,
+        in      al,KEYBOARD_DATA        ;   for good: read it, dropped
+@@eoi:  mov     dx,PIC_SLAVE            ; the slave's IRQs first (IRQ 2,
         call    end_in_service          ;   their cascade, is the master's)
         mov     dx,PIC_MASTER           ; then the master's
         call    end_in_service
@@ -340,14 +340,14 @@ ENDP    asm_fault_restore
 PROC    asm_exit code:dword
         mov     eax,[code]              ; al = code
         mov     ah,DOS_EXIT             ; int 21h/4Ch: exit(al)
-        int     DOS_INT                    ; exit(al)
+        int     DOS_INT                 ; exit(al)
 ENDP    asm_exit
 
 dgroup_seg dw   0                       ; DGROUP paragraph, for ISRs
 
         DATASEG
 psp_seg dw      0                       ; the program's PSP
-asm_crit_code db CRIT_NONE               ; the last int 24h's error code (FFh: none)
+asm_crit_code db CRIT_NONE              ; the last int 24h's error code (FFh: none)
 msg386  db      'RAYCASTR needs a 386 or better.', CR, LF, '$'
 
 ; (in DGROUP: the code segment is full; the entries' offsets are in the
@@ -356,7 +356,7 @@ STRUC FaultEntry                        ; one pair of fault_list
 .vector         db ?
 .entry          dw ?
 ENDS FaultEntry
-fault_list      db VEC_DIVIDE                 ; {vector, entry}, FFh at the end
+fault_list      db VEC_DIVIDE           ; {vector, entry}, FFh at the end
                 dw asm_divide_isr
                 db VEC_STEP
                 dw asm_step_isr

@@ -78,9 +78,9 @@ PROC    asm_pit_clock
         mov     ecx,[dword timer_ticks] ; t0 = timer_ticks
         xor     al,al                   ; latch counter 0
         out     PIT_COMMAND,al
-        in      al,PIT_COUNTER0                  ; count low byte
+        in      al,PIT_COUNTER0         ; count low byte
         mov     ah,al
-        in      al,PIT_COUNTER0                  ; count high byte
+        in      al,PIT_COUNTER0         ; count high byte
         xchg    al,ah                   ; ax = count (0 means 65536)
         mov     edx,[dword timer_ticks] ; a tick between the reads?
         cmp     edx,ecx
@@ -96,10 +96,10 @@ ENDP    asm_pit_clock
 PROC    set_pit NEAR
         pushf
         cli
-        out     PIT_COMMAND,al                  ; counter 0, low+high byte, mode
+        out     PIT_COMMAND,al          ; counter 0, low+high byte, mode
         xor     al,al
-        out     PIT_COUNTER0,al                  ; divisor low  = 0
-        out     PIT_COUNTER0,al                  ; divisor high = 0 (65536)
+        out     PIT_COUNTER0,al         ; divisor low  = 0
+        out     PIT_COUNTER0,al         ; divisor high = 0 (65536)
         popf
         RET
 ENDP    set_pit

@@ -80,50 +80,12 @@ install:
         mov     al,[PSP_TAIL+1]         ; al = the digit
         sub     al,'0'
         mov     [byte code],al          ; code = digit
-@@hook: mov     ax,DOS_GET_VECTOR*AH_UNIT+VEC_DOS ; old21 = int 21h vector
-        int     DOS_INT
-        mov     [word old21],bx
-        mov     [word old21+WORD_BYTES],es
-        mov     dx,int21                ; int 21h = int21
-        mov     ax,DOS_SET_VECTOR*AH_UNIT+VEC_DOS
-        int     DOS_INT
-        mov     dx,installed
-        mov     ah,DOS_PRINT
-        int     DOS_INT                     ; print "CRIT installed"
-        mov     dx,install+PARA_BYTES-1 ; keep PSP..install, in paragraphs
-        shr     dx,PARA_SHIFT
-        mov     ax,DOS_KEEP*AH_UNIT     ; int 21h/31h: stay resident
-        int     DOS_INT
+@@hook: jmp     tsr_install             ; hook int 21h, stay resident
 @@report:
-        push    bx
-        mov     dx,callsmsg
-        mov     ah,DOS_PRINT
-        int     DOS_INT                     ; "CRIT calls="
-        pop     bx
-        push    bx
-        mov     al,bl
-        call    hex2                    ; nn
-        mov     dx,answermsg
-        mov     ah,DOS_PRINT
-        int     DOS_INT                     ; " answer="
-        pop     bx
-        mov     al,bh
-        call    hex2                    ; aa
-        mov     dx,crlf
-        mov     ah,DOS_PRINT
-        int     DOS_INT
-        mov     ax,DOS_EXIT*AH_UNIT
-        int     DOS_INT
-
-; hex2: print al as two hex digits
-hex2:   push    ax
-        shr     al,NIBBLE_BITS
-        call    put_hex_digit           ; high nibble
-        pop     ax
-        jmp     put_hex_digit           ; low nibble (its RET is ours)
-        INCLUDE "hexdigit.inc"
+        mov     dx,answermsg            ; print the counts, exit
+        jmp     tsr_report
+        INCLUDE "tsr.inc"               ; tsr_install, tsr_report, hex2
 
 installed: db   'CRIT installed',CR,LF,'$'
 callsmsg:  db   'CRIT calls=$'
 answermsg: db   ' answer=$'
-crlf:      db   CR,LF,'$'

@@ -1,4 +1,4 @@
-; hexdigit.inc -- the probes' one hex digit (crit.asm, vectors.asm):
+; hexdigit.inc -- the probes' one hex digit (tsr.inc, vectors.asm):
 ; put_hex_digit prints al's low nibble as '0'..'9', 'A'..'F' through DOS
 ; (int 21h, ah = 2).  Clobbers ax, dl.  Needs pc.inc.
 put_hex_digit:
@@ -10,5 +10,5 @@ put_hex_digit:
 put_hex_out:
         mov     dl,al
         mov     ah,DOS_PUTCHAR
-        int     DOS_INT                    ; putchar(digit)
+        int     DOS_INT                 ; putchar(digit)
         ret

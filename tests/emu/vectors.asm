@@ -22,7 +22,7 @@
         call    vecs                    ; "FVEC" and the fault vectors, 24h
         mov     dx,state
         mov     ah,DOS_PRINT
-        int     DOS_INT                     ; print "STATE"
+        int     DOS_INT                 ; print "STATE"
         push    ds
         mov     ax,BIOS_DATA
         mov     ds,ax
@@ -55,7 +55,7 @@
 ; vecs: print the $-string at dx, then " seg:off" for each vector in the
 ; list at si (ended by 0FFh), then CR LF
 vecs:   mov     ah,DOS_PRINT
-        int     DOS_INT                     ; print the head
+        int     DOS_INT                 ; print the head
 @@next: lodsb                           ; al = vector number
         cmp     al,VEC_LIST_END
         je      short @@done
@@ -92,7 +92,7 @@ held:   push    es
         je      short @@skip
         add     dx,[es:Mcb.size]        ; dx += size + 1 (the MCB)
         inc     dx
-@@skip: cmp     [byte es:Mcb.type],'Z' ; the last MCB?
+@@skip: cmp     [byte es:Mcb.type],'Z'  ; the last MCB?
         je      short @@end
         mov     ax,es                   ; es = the next MCB
         add     ax,[es:Mcb.size]
@@ -107,7 +107,7 @@ held:   push    es
 word4:  push    ax
         mov     dl,' '
         mov     ah,DOS_PUTCHAR
-        int     DOS_INT                     ; putchar(' ')
+        int     DOS_INT                 ; putchar(' ')
         pop     ax
 hex4:   mov     cx,WORD_BITS/NIBBLE_BITS ; for (4 digits, high first)
 @@digit:
