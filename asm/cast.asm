@@ -53,6 +53,7 @@
         P386
         INCLUDE "layout.inc"            ; VIEW_W ANGLES CELL ..., Slice View TrigTables WallMaps
         INCLUDE "pc.inc"                ; DWORD_BITS WORD_BYTES ...
+        INCLUDE "far.inc"               ; NEAR_ENTRY
 
         PUBLIC  asm_gen_view
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
@@ -79,7 +80,7 @@ trig_base       dw ?                    ; const TrigTables AUX *t
 slice_off       dw ?                    ; &v->slice[i] - 2 * bp (the same until a wraps)
 view_cos_off    dw ?                    ; &t->view_cos[i] - bp (the same until a wraps)
 columns_left    dw ?                    ; columns not yet in a run
-seed_entry      dd ?                    ; the near entry's CALL FAR target: offset, segment
+far_entry       dd ?                    ; the near entry's CALL FAR target: offset, segment
 
 ; The near entry C++ calls (in .text): GenView runs in the variants segment
 ; (src/dos/raycastr.ld), as the variants' do, so that .text keeps room for
@@ -87,14 +88,7 @@ seed_entry      dd ?                    ; the near entry's CALL FAR target: offs
         CODESEG
 ; extern "C" void asm_gen_view(const WallMaps *w, const TrigTables AUX *t,
 ;                              i32 x, i32 y, i32 angle, View *v)
-PROC    asm_gen_view
-        mov     [word seed_entry],view_seed ; seed_entry = CS + __variants_paras : view_seed
-        mov     ax,cs
-        add     ax,__variants_paras
-        mov     [word seed_entry+WORD_BYTES],ax
-        call    far [seed_entry]        ; view_seed(the same arguments)
-        RET
-ENDP    asm_gen_view
+        NEAR_ENTRY asm_gen_view, view_seed
 
         CODESEG variants
 

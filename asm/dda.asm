@@ -20,7 +20,7 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View TrigTables WallMaps CameraTables
-        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE
+        INCLUDE "variants.inc"          ; NEAR_ENTRY, WRAP, CLAMP_DISTANCE, STORE_SLICE
 
         PUBLIC  asm_view_dda
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
@@ -311,12 +311,8 @@ dda_store:
         movzx   ebx,[word dda_c]        ; qa = angle + c->quarter[i]
         mov     ax,[ebx+edi*2+CameraTables.quarter]
         add     ax,[view_angle]
-        jns     short @@pos             ; qa < 0: qa += ANGLES
-        add     ax,ANGLES
-@@pos:  cmp     ax,ANGLES               ; qa >= ANGLES: qa -= ANGLES
-        jl      short @@qa
-        sub     ax,ANGLES
-@@qa:   movzx   ebx,[word dda_v]        ; bx = &v->slice[i]
+        WRAP    ax,ANGLES               ; qa to 0..ANGLES-1
+        movzx   ebx,[word dda_v]        ; bx = &v->slice[i]
         lea     bx,[ebx+edi*Slice_size+View.slice]
         mov     [bx+Slice.style],cl     ; style, texcol, distance, angle
         mov     [bx+Slice.texcol],dl

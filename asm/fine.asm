@@ -12,7 +12,7 @@
         IDEAL
         P386
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View WallMaps FineTables
-        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE
+        INCLUDE "variants.inc"          ; NEAR_ENTRY, WRAP, CLAMP_DISTANCE, STORE_SLICE
 
         PUBLIC  asm_view_fine
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
@@ -286,12 +286,8 @@ fine_column:
         mov     si,[offset_ptr]         ; a = 4 * angle + f->offset[i], wrapped to 0..FINE_ANGLES-1
         movsx   eax,[word fs:si]
         add     eax,[angle4]
-        jns     short @@a0
-        add     eax,FINE_ANGLES
-@@a0:   cmp     eax,FINE_ANGLES
-        jl      short @@a1
-        sub     eax,FINE_ANGLES
-@@a1:   mov     [fine_a],eax
+        WRAP    eax,FINE_ANGLES         ; a to 0..FINE_ANGLES-1
+        mov     [fine_a],eax
         cdq                             ; eax = quadrant, edx = k
         mov     ecx,FINE_Q
         div     ecx

@@ -18,7 +18,7 @@
         P386
         P387
         INCLUDE "layout.inc"            ; VIEW_W CELL ..., Slice View WallMaps
-        INCLUDE "variants.inc"          ; NEAR_ENTRY, CLAMP_DISTANCE, STORE_SLICE
+        INCLUDE "variants.inc"          ; NEAR_ENTRY, WRAP, CLAMP_DISTANCE, STORE_SLICE
 
         PUBLIC  asm_view_float
         EXTRN   __variants_paras:ABS    ; the variants segment's paragraph from CS (raycastr.ld)
@@ -67,12 +67,8 @@ PROC    store_quartered NEAR
         mov     di,[quarter_ptr]        ; qa = angle + quarter[i]
         mov     ax,[di]
         add     ax,[view_angle]
-        jns     short @@pos             ; qa < 0: qa += ANGLES
-        add     ax,ANGLES
-@@pos:  cmp     ax,ANGLES               ; qa >= ANGLES: qa -= ANGLES
-        jl      short @@qa
-        sub     ax,ANGLES
-@@qa:   add     [word quarter_ptr],WORD_BYTES ; the next column's quarter
+        WRAP    ax,ANGLES               ; qa to 0..ANGLES-1
+        add     [word quarter_ptr],WORD_BYTES ; the next column's quarter
         jmp     store_slice             ; v->slice[i] (its RET is ours)
 ENDP    store_quartered
 

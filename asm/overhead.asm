@@ -10,6 +10,7 @@
 ; reentrant (one map is drawn at a time).
         INCLUDE "tasm.inc"
         INCLUDE "pc.inc"                ; WORD_BYTES
+        INCLUDE "far.inc"               ; NEAR_ENTRY
         IDEAL
         P386
 
@@ -18,20 +19,13 @@
         PUBLIC  asm_overhead_map
 
         UDATASEG
-far_target      dd ?                    ; the entry's CALL FAR target: offset, segment
+far_entry       dd ?                    ; the entry's CALL FAR target: offset, segment
 far_return      dd ?                    ; the thunk's far return (the entry's CS:IP)
 cpp_return      dd ?                    ; C++'s 32-bit near return
 
         CODESEG
 ; extern "C" void asm_overhead_map(screen, cells, v, t, x, y, palette, flat)
-PROC    asm_overhead_map
-        mov     [word far_target],overhead_thunk ; far_target = CS + __variants_paras : overhead_thunk
-        mov     ax,cs
-        add     ax,__variants_paras
-        mov     [word far_target+WORD_BYTES],ax
-        call    far [far_target]        ; overhead_thunk(the same arguments)
-        RET
-ENDP    asm_overhead_map
+        NEAR_ENTRY asm_overhead_map, overhead_thunk
 
         CODESEG variants
 ; [esp] the far return, [esp+4] C++'s return, then the arguments

@@ -1,23 +1,20 @@
 ; variants.inc -- what the precision variants' asm (asm/dda.asm, asm/fine.asm,
-; asm/float.asm) has in common: the near entry C++ calls, the clamp of a
-; distance and the store of a Slice.  Each file expands the ones it uses
+; asm/float.asm) has in common: the near entry C++ calls, the wrap of an
+; angle, the clamp of a distance and the store of a Slice.  Each file expands the ones it uses
 ; with its own scratch (far_entry, slice_ptr), so no variable is shared
 ; between two variants.
         INCLUDE "pc.inc"                ; WORD_BYTES ...
+        INCLUDE "far.inc"               ; NEAR_ENTRY
 
-; The near entry %1 (in .text) for the FAR PROC %2 (in the variants segment,
-; CODESEG variants, src/dos/raycastr.ld: the paragraphs right after .text,
-; __variants_paras from CS): it calls %2 far, the arguments in place.  The
-; file has far_entry dd ?.
-%macro NEAR_ENTRY 2
-PROC    %1
-        mov     [word far_entry],%2     ; far_entry = CS + __variants_paras : %2
-        mov     ax,cs
-        add     ax,__variants_paras
-        mov     [word far_entry+WORD_BYTES],ax
-        call    far [far_entry]         ; %2(the same arguments)
-        RET
-ENDP    %1
+; WRAP reg, turn: an angle just added to (the flags are the ADD's), in
+; -turn .. 2 turn - 1, wrapped to 0 .. turn - 1 as the C++ wraps it.
+%macro WRAP 2
+        jns     short %%pos             ; a < 0: a += turn
+        add     %1,%2
+%%pos:  cmp     %1,%2                   ; a >= turn: a -= turn
+        jl      short %%done
+        sub     %1,%2
+%%done:
 %endmacro
 
 ; CLAMP_DISTANCE: the PROC below, for the variants whose column ends in a
