@@ -110,8 +110,8 @@ check() {
 }
 
 if [ "${1:-}" = "--selftest" ]; then
-  tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' EXIT
+  SELFTEST=asm_style
+  . "$ROOT/tests/selftest.sh"           # caught, passes, selftest_end; $tmp
   samples=(
     "        section .text"
     "x:      resd 1"
@@ -139,13 +139,9 @@ if [ "${1:-}" = "--selftest" ]; then
     "X       EQU     64"
     "        QUAD    4,ray_east"
   )
-  missed=0
   for s in "${samples[@]}"; do
     printf '        INCLUDE "tasm.inc"\n%%macro QUAD 2\n%%endmacro\n%s                ; planted\n' "$s" > "$tmp/planted.asm"
-    if check "$tmp/planted.asm" >/dev/null; then
-      echo "asm_style: not caught: $s"
-      missed=1
-    fi
+    caught "$s" check "$tmp/planted.asm"
   done
   # and the clean forms pass
   printf '%s\n' '        INCLUDE "tasm.inc"' '        CODESEG' \
@@ -157,12 +153,11 @@ if [ "${1:-}" = "--selftest" ]; then
     '%macro QUAD 5' '        WALK_XZ %4,(%2*2-1),quad%1_no_xz,%3' '%endmacro' \
     '        QUAD    2,0,3,ray_west,ray_north' '        fdivrp  st1,st0' \
     '@@a0:   shl     ax,TRIG_SHIFT' '        sar     edx,DWORD_BITS-1' '        xor     eax,-1' > "$tmp/clean.asm"
-  check "$tmp/clean.asm" || { echo "asm_style: clean file refused"; missed=1; }
+  passes "clean file" check "$tmp/clean.asm"
   # a number in an EQU: only in the machine's include, asm/pc.inc
   printf '%s\n' 'DOS_INT         EQU 21h' > "$tmp/pc.inc"
-  check "$tmp/pc.inc" || { echo "asm_style: an EQU of pc.inc refused"; missed=1; }
-  [ $missed = 0 ] && echo "asm_style: all ${#samples[@]} planted forms caught"
-  exit $missed
+  passes "an EQU of pc.inc" check "$tmp/pc.inc"
+  selftest_end ${#samples[@]} "planted forms"
 fi
 
 if [ $# -eq 0 ]; then

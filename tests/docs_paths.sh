@@ -77,9 +77,9 @@ files_of() {
 }
 
 if [ "${1:-}" = "--selftest" ]; then
-  scratch=$(mktemp -d)
-  trap 'rm -rf "$scratch"' EXIT
-  copy=$scratch/tree
+  SELFTEST=docs_paths
+  . "$ROOT/tests/selftest.sh"           # caught, passes, selftest_end; $tmp
+  copy=$tmp/tree
   mkdir -p "$copy/docs" "$copy/src/render" "$copy/asm"
   touch "$copy/src/render/cast.cpp" "$copy/asm/cast.asm"
   # (each written with '' inside its first folder so that this file names none)
@@ -90,19 +90,14 @@ if [ "${1:-}" = "--selftest" ]; then
     'the stage folder tool''s/stages2/ holds them'
     'as''m/cast.asm and as''m/fine.asm'
   )
-  missed=0
   for s in "${planted[@]}"; do
     printf 'Clean: `src/render/cast.cpp`, asm/*.asm, src/render/, asm/C++ 3.0, tools/....js.\n%s\n' "$s" > "$copy/docs/a.md"
-    if check "$copy" "$copy/docs/a.md" >/dev/null; then
-      echo "docs_paths: not caught: $s"
-      missed=1
-    fi
+    caught "$s" check "$copy" "$copy/docs/a.md"
   done
   printf '%s\n' 'Clean: `src/render/cast.cpp`, asm/*.asm, src/render/, asm/C++ 3.0.' \
     "DOSBox-X's src/cpu/core_normal.cpp, asm/layout.inc, build/dos/x.o." > "$copy/docs/a.md"
-  check "$copy" "$copy/docs/a.md" || { echo "docs_paths: clean file refused"; missed=1; }
-  [ $missed = 0 ] && echo "docs_paths: all ${#planted[@]} planted stale paths caught"
-  exit $missed
+  passes "clean file" check "$copy" "$copy/docs/a.md"
+  selftest_end ${#planted[@]} "planted stale paths"
 fi
 
 mapfile -t files < <(files_of "$ROOT")

@@ -77,8 +77,8 @@ check() {
 }
 
 if [ "${1:-}" = "--selftest" ]; then
-  tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' EXIT
+  SELFTEST=layers
+  . "$ROOT/tests/selftest.sh"           # caught, passes, selftest_end; $tmp
   # name | file to change | line appended to it
   plants=(
     "upward include|render/cast.h|#include \"game/game.h\""
@@ -89,22 +89,17 @@ if [ "${1:-}" = "--selftest" ]; then
     "folder in no layer|extra/new.h|#include \"types.h\""
   )
   : >"$tmp/nothing.h"
-  missed=0
   for p in "${plants[@]}"; do
     IFS='|' read -r name file line <<<"$p"
     rm -rf "$tmp/src" && cp -r "$ROOT/src" "$tmp/src"
     mkdir -p "$tmp/src/host" "$(dirname "$tmp/src/$file")"
     cp "$tmp/nothing.h" "$tmp/src/host/nothing.h"
     echo "$line" >>"$tmp/src/$file"
-    if check "$tmp/src" >/dev/null; then
-      echo "layers: not caught: $name ($file: $line)"
-      missed=1
-    fi
+    caught "$name ($file: $line)" check "$tmp/src"
   done
   rm -rf "$tmp/src" && cp -r "$ROOT/src" "$tmp/src"
-  check "$tmp/src" >/dev/null || { echo "layers: the clean copy of src/ refused"; missed=1; }
-  [ $missed = 0 ] && echo "layers: all ${#plants[@]} planted faults caught"
-  exit $missed
+  passes "the clean copy of src/" check "$tmp/src" >/dev/null
+  selftest_end ${#plants[@]} "planted faults"
 fi
 
 SRC=${1:-$ROOT/src}
