@@ -39,7 +39,6 @@ CRIT_FAIL       EQU 3                   ; int 24h's answer (AL): fail the call
 CRIT_WRITE      EQU 01h                 ; int 24h's AH: a write
 CRIT_DIRECTORY  EQU 04h                 ;   in the directory area
 CRIT_ALLOW_FRI  EQU 38h                 ;   Fail, Retry and Ignore allowed
-ERRORLEVEL_FAIL EQU 0FFh                ; the errorlevel of a refused start
 AH_UNIT         EQU 100h                ; ax = ah * AH_UNIT + al
 PSP_ORG         EQU 100h                ; a .COM program starts at PSP:100h
 PARA_BYTES      EQU 16                  ; bytes a paragraph
@@ -71,7 +70,6 @@ VEC_TIMER       EQU 08h                 ; IRQ 0: the PIT's channel 0
 VEC_KEYBOARD    EQU 09h                 ; IRQ 1: the keyboard
 VEC_VIDEO       EQU 10h                 ; the BIOS video services
 VEC_LIST_END    EQU 0FFh                ; the end of a list of vectors
-VEC_SLOTS       EQU 0Eh                 ; vectors 0..0Dh: the CPU's a fault list holds
 KEYBOARD_DATA   EQU 60h                 ; port: the keyboard controller's data
 KEYBOARD_STATUS EQU 64h                 ; port: its status, bit 0: a byte waits
 VEC_DOS         EQU DOS_INT             ; the DOS services' vector

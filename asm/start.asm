@@ -84,7 +84,7 @@ PROC    _start NEAR
         mov     dx,msg386               ; ds:dx = "$"-terminated message
         mov     ah,DOS_PRINT            ; int 21h/09h: print string
         int     DOS_INT                 ; print it (text mode untouched)
-        mov     ax,DOS_EXIT*AH_UNIT+ERRORLEVEL_FAIL ; errorlevel 255
+        mov     ax,DOS_EXIT*AH_UNIT+EXIT_NO_386 ; errorlevel 255
         int     DOS_INT
 ENDP    _start
 

@@ -1,5 +1,6 @@
 // routines.cpp (DOS) -- the 386 assembly set of engine/routines.h.
 #include "dos/routines.h"
+#include "base/exitcode.h"
 #include "dos/asm.h"
 #include "dos/fault.h"
 #include "dos/pc.h"

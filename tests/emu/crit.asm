@@ -15,6 +15,7 @@
         INCLUDE "layout.inc"            ; DOS_GET_VECTOR VEC_CRITICAL DOS_CREATE ...
         INCLUDE "pc.inc"                ; DOS_INT DOS_PRINT PSP_ORG ...
         ORG     PSP_ORG                 ; a .COM program starts at PSP:100h
+DIGIT   EQU     PSP_TAIL+1              ; the code's digit in the tail " c"
         jmp     install
 
 old21   dd      0                       ; DOS's int 21h
@@ -74,10 +75,10 @@ install:
         int     DOS_INT
         cmp     ax,CRIT_ID*AH_UNIT+CRIT_ID
         je      short @@report
-        mov     al,[PSP_TAIL_LEN]       ; a digit after "CRIT "?
-        cmp     al,PSP_TAIL+1-PSP_TAIL+1 ;   (the tail " c": its digit at PSP_TAIL + 1)
+        mov     al,[PSP_TAIL_LEN]       ; a digit after "CRIT "? (the tail " c"
+        cmp     al,DIGIT+1-PSP_TAIL     ;   reaches DIGIT)
         jb      short @@hook
-        mov     al,[PSP_TAIL+1]         ; al = the digit
+        mov     al,[DIGIT]              ; al = the digit
         sub     al,'0'
         mov     [byte code],al          ; code = digit
 @@hook: jmp     tsr_install             ; hook int 21h, stay resident

@@ -12,6 +12,7 @@
 //                            (the DOS layout must equal the host's), and the
 //                            screen geometry the tests and tools (Node) read:
 //                            the view's and the face box's place on screen.
+#include "base/exitcode.h"
 #include "dos/fault.h"
 #include "dos/pc.h"
 #include "game/keys.h"
@@ -139,7 +140,6 @@ int main(int argc, char **argv)
     constant("FIX16_BITS", FIX16_BITS, "fix16_16's fraction bits");
     constant("FIX16_ONE", FIX16_ONE, "fix16_16's 1.0 (also one in a dword's upper half)");
     constant("FIX16_HALF", FIX16_HALF, "fix16_16's rounding half");
-    constant("FIX30_BITS", FIX30_BITS, "fix2_30's fraction bits");
     constant("FIX20_BITS", FIX20_BITS, "fix12_20's fraction bits");
     constant("FIX30_TO_16", FIX30_TO_16, "fix2_30 >> this: fix16_16");
     constant("FIX30_TO_16_HALF", FIX30_TO_16_HALF, "  its rounding half");
@@ -162,7 +162,6 @@ int main(int argc, char **argv)
     constant("ANGLES", ANGLES, "engine angle units a turn");
     constant("ANGLE_90", ANGLE_90, "a quarter turn");
     constant("ANGLE_180", ANGLE_180, "a half turn");
-    constant("ANGLE_270", ANGLE_270, "three quarters");
     constant("HALF_FOV", HALF_FOV, "columns left of the centre ray");
     constant("MIN_DISTANCE", MIN_DISTANCE, "corrected distances are MIN_DISTANCE..");
     constant("MAX_DISTANCE", MAX_DISTANCE, "  ..MAX_DISTANCE-1");
@@ -229,6 +228,8 @@ int main(int argc, char **argv)
         FIELD(s, WallMaps, xwall, "xwall[row * 64 + k]");
         FIELD(s, WallMaps, ywall, "ywall[k * 64 + column]");
     }
+    line("; base/exitcode.h");
+    constant("EXIT_NO_386", EXIT_NO_386, "the errorlevel of a CPU below the 386");
     line("; dos/fault.h");
     constant("FAULT_CODE_LEN", FAULT_CODE_LEN, "bytes at a fault's cs:ip given to fault_action");
     constant("FAULT_STACK_BYTES", FAULT_STACK_BYTES, "the stack fault_action runs on");
@@ -240,7 +241,6 @@ int main(int argc, char **argv)
     constant("VEC_NO_FPU", VEC_NO_FPU, "  coprocessor not available");
     constant("VEC_STACK", VEC_STACK, "  stack fault, or IRQ 4");
     constant("VEC_SEGMENT", VEC_SEGMENT, "  segment overrun, or IRQ 5");
-    constant("IRQ_VECTOR", IRQ_VECTOR, "the vector of IRQ 0 (the master PIC's first)");
     line("; dos/pc.h");
     constant("DOS_SET_VECTOR", DOS_SET_VECTOR, "int 21h/25h: set vector al to ds:dx");
     constant("DOS_GET_VECTOR", DOS_GET_VECTOR, "int 21h/35h: es:bx = vector al");
