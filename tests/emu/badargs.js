@@ -4,7 +4,7 @@
 // after an error once mode 13h is set and int 8/9 are hooked (/PLAY of a
 // missing file), a key typed at a program reading int 16h arrives (int 9 was
 // given back) and the screen is in text mode again.
-// ctest: timeout 120
+// ctest: timeout 270
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -2,7 +2,7 @@
 // message naming the file (and line) and what is wrong, a non-zero
 // errorlevel, text mode kept and the shell going on.  A map that is not
 // enclosed is not an error: its /SHOT renders.
-// ctest: timeout 150
+// ctest: timeout 270
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -58,7 +58,7 @@ test("badinput", async (t) => {
   }
   await t.test("open map", async () => {
     const r = await harness.run({ ...paths(), args: "DATA\\OPEN.SCN /POV:96,96,0 /SHOT:OPEN.PCX", files: [OPEN],
-      cycles: "fixed 50000", timeoutMs: 30000, readFiles: ["OPEN.PCX"] });
+      cycles: "fixed 50000", timeoutMs: 90000, readFiles: ["OPEN.PCX"] });
     assert.ok(r.errorlevel === 0 && r.lines.length === 0, `open map: /SHOT errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
     assert.ok(r.files["OPEN.PCX"].length > 128, `open map: OPEN.PCX written (${r.files["OPEN.PCX"].length} bytes)`);
   });

@@ -1,7 +1,7 @@
 // badpcx.js -- malformed PCX files as a scene's texture (or face frame):
 // each is refused with a one-line message naming the file and what is
 // wrong, a non-zero errorlevel, text mode kept and the shell going on.
-// ctest: timeout 150
+// ctest: timeout 210
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

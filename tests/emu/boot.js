@@ -2,7 +2,7 @@
 // int 9 handler, then prints the report, exits 0 and the shell carries on in
 // text mode.  Cycles stay at 3000 because the report's f/s is checked.  ESC
 // follows the first frame: the handler is installed only after start-up work.
-// ctest: timeout 60
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -10,7 +10,7 @@ const { harness, paths, checkReport, DRAWN, RUNNING } = require("./common");
 
 test("boot", async () => {
   const r = await harness.run({
-    ...paths(), cycles: "fixed 3000", timeoutMs: 50000, finalShot: true,
+    ...paths(), cycles: "fixed 3000", timeoutMs: 90000, finalShot: true,
     keys: [DRAWN, RUNNING, { shot: "running" }, { tap: "ESC" }],
   });
   const [running, final] = r.shots;

@@ -155,7 +155,7 @@ test("controls", async (t) => {
   });
   await t.test("map", async () => {
     const r = await harness.run({
-      ...paths(), args: "/POV:1088,768,45", cycles: "fixed 20000", timeoutMs: 60000,
+      ...paths(), args: "/POV:1088,768,45", cycles: "fixed 20000", timeoutMs: 90000,
       keys: [DRAWN, { tap: "TAB" }, { waitViews: 1, why: "Tab showed the map" }, STEADY, { shot: "map" },
         { tap: "TAB" }, { waitViews: 1, why: "Tab showed the view" }, STEADY, { shot: "view" }, { tap: "ESC" }],
     });

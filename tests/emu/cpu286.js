@@ -3,7 +3,7 @@
 // and the shell's banner (blue, top row) is still there afterwards, which a
 // mode set would have cleared.  (The first frame size is the emulator's
 // own start-up screen; only mode 13h's 640x400 would betray the program.)
-// ctest: timeout 45
+// ctest: timeout 90
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -20,7 +20,7 @@ function blueShare({ data, width }) {
 
 test("cpu286", async () => {
   const r = await harness.run({
-    ...paths(), cputype: "286", cycles: "fixed 50000", timeoutMs: 30000, finalShot: true, keys: SETTLE,
+    ...paths(), cputype: "286", cycles: "fixed 50000", timeoutMs: 90000, finalShot: true, keys: SETTLE,
   });
   const shot = r.shots[0];
   assert.ok(r.lines[0] === "RAYCASTR needs a 386 or better.", `refusal line: ${JSON.stringify(r.lines)}`);

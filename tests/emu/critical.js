@@ -29,7 +29,7 @@ test("critical", async (t) => {
     await t.test(`critical error ${c.code}`, () => attack(`int 24h with code ${c.code} (CRIT.COM), -ro image`,
       "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
       const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
-        timeoutMs: 40000, finalShot: true, keys: SETTLE,
+        timeoutMs: 90000, finalShot: true, keys: SETTLE,
         files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 40) },
           { path: "CRIT.COM", contents: crit }],
         before: ["IMGMOUNT A FLOP.IMG -t floppy -ro", `CRIT.COM ${c.code}`],

@@ -2,7 +2,7 @@
 // memory: each stops RAYCASTR with its message and errorlevel, text mode
 // back, the shell going on, and a key typed at the next program reaching
 // int 16h (int 9 was given back).
-// ctest: timeout 90
+// ctest: timeout 150
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

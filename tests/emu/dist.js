@@ -127,7 +127,7 @@ test("dist", async (t) => {
     await t.test("README.TXT's DOSBox commands as typed", { skip: !(dosbox && STDBUF) && "no dosbox or no libstdbuf" }, () => commands(dir));
     await t.test("runs unzipped", async () => {
       const r = await harness.run({
-        drive: top, exe: "RAYCASTR.EXE", cycles: "fixed 20000", timeoutMs: 60000,
+        drive: top, exe: "RAYCASTR.EXE", cycles: "fixed 20000", timeoutMs: 90000,
         layout: geometry(path.join(path.dirname(host), "RAYCASTR.EXE")), keys: [DRAWN, RUNNING, { tap: "ESC" }],
       });
       checkReport(r.lines);

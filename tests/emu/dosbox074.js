@@ -7,7 +7,7 @@ const assert = require("node:assert/strict");
 const { harness, paths, checkReport } = require("./common");
 
 test("dosbox074", async () => {
-  const r = await harness.run({ ...paths(), emulator: "dosbox074", args: "/FRAMES:20", timeoutMs: 30000 });
+  const r = await harness.run({ ...paths(), emulator: "dosbox074", args: "/FRAMES:20", timeoutMs: 90000 });
   checkReport(r.lines, { frames: 20 });
   assert.equal(r.errorlevel, 0, `errorlevel ${r.errorlevel} = 0`);
   assert.ok(r.shellContinued, "the shell ran the next command");

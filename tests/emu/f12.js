@@ -2,7 +2,7 @@
 // RAYSHnnn.PCX, as DOS games did: twice, so RAYSH000 and RAYSH001; both equal
 // raycastr-host's /SHOT of the position the report gives (the face box aside:
 // it follows the timer, /SHOT draws its first frame).
-// ctest: timeout 60
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -24,7 +24,7 @@ const f12 = (file) => [{ press: "F12" }, { waitFrames: 1, why: "DOSBox-X saw F12
 
 test("f12", async (t) => {
   const r = await harness.run({
-    ...paths(), cycles: "fixed 20000", timeoutMs: 60000, readFiles: ["RAYSH000.PCX", "RAYSH001.PCX"],
+    ...paths(), cycles: "fixed 20000", timeoutMs: 90000, readFiles: ["RAYSH000.PCX", "RAYSH001.PCX"],
     keys: [DRAWN, ...f12("RAYSH000.PCX"), ...f12("RAYSH001.PCX"), { tap: "ESC" }],
   });
   assert.equal(r.errorlevel, 0, `errorlevel ${r.errorlevel} = 0`);

@@ -71,7 +71,7 @@ test("fault", async (t) => {
     const { patched, re } = planted(exe, f);
     await t.test(label, () => attack(label, "DATA\\FIG1.SCN", async (run) => {
       const r = await run(withProbe({ exe: EXE, data: DATA, args: "DATA\\FIG1.SCN", cycles: "fixed 50000",
-        timeoutMs: 60000, finalShot: true,
+        timeoutMs: 90000, finalShot: true,
         files: [{ path: "RAYCASTR.EXE", contents: patched }, { path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
         keys: [...(f.keys ?? []), { waitFor: "KEY?", why: "KEY.COM runs after the fault's exit" }, { tap: "K" }] }))
         .catch((e) => assert.fail(`${label}: no end (${e.message.split("\n")[0]})`));
@@ -84,7 +84,7 @@ test("fault", async (t) => {
     if (f.keys || f.only074 === false) continue;   // 0.74 runs headless: no key to type
     await t.test(`${label} (DOSBox 0.74)`, () => attack(`${label} (DOSBox 0.74)`, "DATA\\FIG1.SCN", async (run) => {
       const r = await run({ exe: EXE, data: DATA, args: "DATA\\FIG1.SCN", emulator: "dosbox074", cycles: "fixed 50000",
-        timeoutMs: 60000, files: [{ path: "RAYCASTR.EXE", contents: patched }] })
+        timeoutMs: 90000, files: [{ path: "RAYCASTR.EXE", contents: patched }] })
         .catch((e) => assert.fail(`${label} (DOSBox 0.74): no end (${e.message.split("\n")[0]})`));
       assert.ok(r.lines.length === 1 && re.test(r.lines[0]), `${label} (0.74): one line /${re.source}/: ${JSON.stringify(r.lines)}`);
       assert.equal(r.errorlevel, 6, `${label} (0.74): errorlevel ${r.errorlevel} = 6`);

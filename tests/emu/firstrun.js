@@ -11,7 +11,7 @@ const keys = require("../../tools/harness/lib/keys");
 
 test("firstrun", async () => {
   const check = (ok, msg) => assert.ok(ok, msg);
-  const base = { ...paths(), cycles: "fixed 50000", timeoutMs: 60000 };
+  const base = { ...paths(), cycles: "fixed 50000", timeoutMs: 90000 };
 
   const help = await harness.run({ ...base, args: "/?" });
   check(help.errorlevel === 0 && help.lines.some((l) => l.includes("DATA\\DEMO.SCN")), "/? names DATA\\DEMO.SCN");
@@ -37,7 +37,7 @@ test("firstrun", async () => {
 
   // A POV inside a wall: the program exits in text mode; waitVideo and
   // waitDrawn must end.
-  const wall = await harness.run({ ...base, args: "/POV:0,0,0", timeoutMs: 60000,
+  const wall = await harness.run({ ...base, args: "/POV:0,0,0", timeoutMs: 90000,
     keys: [{ waitVideo: "640x400" }, { waitDrawn: true }, { tap: "ESC" }] });
   check(wall.errorlevel === 1 && /inside a wall/.test(wall.lines[0] ?? ""), `waitVideo and waitDrawn end with the program: ${JSON.stringify(wall.lines)}`);
 

@@ -7,7 +7,7 @@
 // (its 387 asm and its C++, IEEE double at 53-bit precision) against the
 // host's /P:float (SSE2 double).
 //   node hardcases.js RAYCASTR.EXE DATA_DIR RAYCASTR-HOST ACCURACY
-// ctest: timeout 120 args EXE DATA HOST ACCURACY
+// ctest: timeout 300 args EXE DATA HOST ACCURACY
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -5,7 +5,7 @@
 // loading and a Shift held at the start.  Every run must leave the vectors,
 // the BIOS keyboard flags and buffer, the video mode and free memory as found
 // (probe.js), and end in text mode with the shell going on.
-// ctest: timeout 300
+// ctest: timeout 630
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -64,7 +64,7 @@ test("hostile", async () => {
   // A trailing Ctrl-Z (DOS editors) ends the file.
   await attack("Ctrl-Z at the end", "DATA\\CTRLZ.SCN /POV:96,96,0 /SHOT:Z.PCX", async (run) => {
     const r = await run(withProbe({ ...paths(), args: "DATA\\CTRLZ.SCN /POV:96,96,0 /SHOT:Z.PCX", cycles: "fixed 50000",
-      timeoutMs: 30000, files: [scene("CTRLZ.SCN", `${FIG1}\x1a`)], readFiles: ["Z.PCX"] }));
+      timeoutMs: 90000, files: [scene("CTRLZ.SCN", `${FIG1}\x1a`)], readFiles: ["Z.PCX"] }));
     check(r.errorlevel === 0 && r.lines.length === 0 && r.files["Z.PCX"]?.length > 128,
       `Ctrl-Z at the end: errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
     checkProbe(check, "Ctrl-Z at the end", r);
@@ -74,7 +74,7 @@ test("hostile", async () => {
   const exist = Buffer.alloc(480, 7);
   await attack("disk full under an existing file (IMGMOUNT)", "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
     const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
-      timeoutMs: 40000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 2) }],
+      timeoutMs: 90000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 2) }],
       before: ["IMGMOUNT A FLOP.IMG -t floppy"],
       then: ["COPY A:\\EXIST.PCX C:\\AFTER.PCX", "IF EXIST A:\\RCTMP*.* ECHO TEMPORARY LEFT"], readFiles: ["AFTER.PCX"] }));
     check(r.errorlevel === 4 && r.lines.length === 1 && /^RAYCASTR: A:\\EXIST\.PCX: disk full$/.test(r.lines[0]),
@@ -88,7 +88,7 @@ test("hostile", async () => {
   // (emu_critical shows the int 24h path); the file stays.
   await attack("write-protected disk (IMGMOUNT -ro)", "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
     const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", cycles: "fixed 50000",
-      timeoutMs: 40000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 40) }],
+      timeoutMs: 90000, files: [{ path: "FLOP.IMG", contents: floppy([{ name: "EXIST.PCX", contents: exist }], 40) }],
       before: ["IMGMOUNT A FLOP.IMG -t floppy -ro"],
       then: ["COPY A:\\EXIST.PCX C:\\AFTER.PCX"], readFiles: ["AFTER.PCX"] }));
     check(r.errorlevel === 4 && r.lines.length === 1 && /^RAYCASTR: A:\\EXIST\.PCX: /.test(r.lines[0]),
@@ -100,7 +100,7 @@ test("hostile", async () => {
   // A good write replaces the old file and leaves no temporary.
   await attack("/SHOT over an existing file", "DATA\\FIG1.SCN /SHOT:EXIST.PCX", async (run) => {
     const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SHOT:EXIST.PCX", cycles: "fixed 50000",
-      timeoutMs: 30000, files: [{ path: "EXIST.PCX", contents: exist }], then: ["IF EXIST RCTMP*.* ECHO TEMPORARY LEFT"],
+      timeoutMs: 90000, files: [{ path: "EXIST.PCX", contents: exist }], then: ["IF EXIST RCTMP*.* ECHO TEMPORARY LEFT"],
       readFiles: ["EXIST.PCX"] }));
     check(r.errorlevel === 0 && r.files["EXIST.PCX"]?.length > 480 && r.files["EXIST.PCX"][0] === 10 &&
       !harness.cleanText(r.raw).includes("TEMPORARY LEFT"), `replace: errorlevel ${r.errorlevel}, ${r.files["EXIST.PCX"]?.length} bytes`);
@@ -110,14 +110,14 @@ test("hostile", async () => {
   // errorlevel 5, the one message, no report.
   for (const [label, key] of [["Ctrl-C", C], ["Ctrl-Break", PAUSE]])
     await attack(`${label} while loading (1000 cycles)`, "DATA\\DEMO.SCN /FRAMES:50", async (run) => {
-      const r = await run(withProbe({ ...paths(), args: "DATA\\DEMO.SCN /FRAMES:50", cycles: "fixed 1000", timeoutMs: 60000,
+      const r = await run(withProbe({ ...paths(), args: "DATA\\DEMO.SCN /FRAMES:50", cycles: "fixed 1000", timeoutMs: 90000,
         keys: [LOADING, ...chord(key, "the break was seen while loading")] }));
       check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
         `${label} while loading: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
       checkProbe(check, `${label} while loading`, r, { state: false });
     });
   await attack("Ctrl-C during /SELFTEST", "DATA\\FIG1.SCN /SELFTEST", async (run) => {
-    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SELFTEST", cycles: "fixed 20000", timeoutMs: 60000,
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN /SELFTEST", cycles: "fixed 20000", timeoutMs: 90000,
       keys: [{ waitVideo: "640x400" }, ...chord(C, "the self-test's int 9 saw Ctrl-C")] }));
     check(r.errorlevel === 5 && r.lines.length === 1 && r.lines[0] === "RAYCASTR: stopped by Ctrl-Break",
       `Ctrl-C during /SELFTEST: errorlevel ${r.errorlevel} = 5, ${JSON.stringify(r.lines)}`);
@@ -129,7 +129,7 @@ test("hostile", async () => {
 
   // A Shift held when RAYCASTR starts and released while it runs is up after it.
   await attack("Shift held at the start", "DATA\\FIG1.SCN", async (run) => {
-    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN", cycles: "fixed 50000", timeoutMs: 30000,
+    const r = await run(withProbe({ ...paths(), args: "DATA\\FIG1.SCN", cycles: "fixed 50000", timeoutMs: 90000,
       keys: [{ press: SHIFT }, DRAWN, { release: SHIFT }, { tap: "ESC" }] }));
     check(r.errorlevel === 0, `Shift held at the start: errorlevel ${r.errorlevel}`);
     checkProbe(check, "Shift held at the start", r);

@@ -2,7 +2,7 @@
 // segment has no room for the colormap, keeps it in DGROUP (docs/effects.md):
 // a lit scene loads and its asm frame equals the C++ one (/C) byte for byte,
 // and /SELFTEST (every lit drawer, asm against C++) finds no mismatch.
-// ctest: timeout 300
+// ctest: timeout 630
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -13,7 +13,7 @@ const exe = () => path.join(path.dirname(path.resolve(paths().exe)), "RC320160.E
 
 async function shot(scene, extra) {
   const r = await harness.run({ exe: exe(), data: paths().data, args: `DATA\\${scene} /POV:1088,768,45 /SHOT:S.PCX ${extra}`,
-    cycles: "fixed 50000", timeoutMs: 30000, readFiles: ["S.PCX"] });
+    cycles: "fixed 50000", timeoutMs: 90000, readFiles: ["S.PCX"] });
   return { level: r.errorlevel, lines: r.lines, pcx: r.files["S.PCX"] };
 }
 

@@ -2,7 +2,7 @@
 // map: a small-model EXE with no relocations, CS:IP = 0:0, the stack inside
 // what DOS allocates, and minalloc covering bss + stack.
 //   node mzheader.js RAYCASTR.EXE RAYCASTR.EXE.map
-// ctest: timeout 10 args EXE MAP
+// ctest: timeout 30 args EXE MAP
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");

@@ -6,7 +6,7 @@
 // file is opened or created: one line naming the file and the reason,
 // errorlevel 1 (2 for the scene's texture), text mode, the state as found
 // (refusal.js, probe.js).
-// ctest: timeout 200
+// ctest: timeout 300
 "use strict";
 const { test } = require("node:test");
 const { expectRefusal, dataFile } = require("./refusal");

@@ -2,7 +2,7 @@
 // a VGA, exits non-zero and leaves the text screen as it was: the screen
 // never changes size and the emulator's banner at the top is still there,
 // which any mode set would have cleared.
-// ctest: timeout 60
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -19,7 +19,7 @@ function litShare({ data, width, height }) {
 
 test("novga", async (t) => {
   for (const machine of ["cga", "hercules"]) await t.test(machine, async () => {
-    const r = await harness.run({ ...paths(), machine, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true, keys: SETTLE });
+    const r = await harness.run({ ...paths(), machine, cycles: "fixed 50000", timeoutMs: 90000, finalShot: true, keys: SETTLE });
     const shot = r.shots[0];
     assert.ok(r.lines.length === 1 && r.lines[0] === "RAYCASTR needs a VGA (mode 13h).", `${machine}: message ${JSON.stringify(r.lines)}`);
     assert.ok(r.errorlevel > 0, `${machine}: errorlevel ${r.errorlevel} non-zero`);

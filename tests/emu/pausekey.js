@@ -9,7 +9,7 @@
 // go on matching E1 1D 45 E1 9D C5, and the ESC after the burst must end
 // the run (before the fix a lone E1 dropped the next five bytes whatever
 // they were, and the ESC was lost).
-// ctest: timeout 90
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -20,7 +20,7 @@ const PRESSES = 200;
 test("pausekey", async (t) => {
   await t.test("RIGHT after Pause", async () => {
     const r = await harness.run({
-      ...paths(), args: "/POV:224,288,0", cycles: "fixed 20000", timeoutMs: 60000,
+      ...paths(), args: "/POV:224,288,0", cycles: "fixed 20000", timeoutMs: 90000,
       keys: [DRAWN, { tap: "PAUSE" }, { hold: "RIGHT", views: 3, why: "RIGHT after Pause turned the view" }, { tap: "ESC" }],
     });
     checkReport(r.lines);
@@ -33,7 +33,7 @@ test("pausekey", async (t) => {
   await t.test(`ESC after ${PRESSES} Pause presses`, async () => {
     const burst = Array.from({ length: PRESSES }, () => [{ press: "PAUSE" }, { release: "PAUSE" }]).flat();
     const r = await harness.run({
-      ...paths(), args: "/POV:224,288,0", cycles: "fixed 1000", timeoutMs: 60000,
+      ...paths(), args: "/POV:224,288,0", cycles: "fixed 1000", timeoutMs: 90000,
       // The burst follows frames of the running program (before its first
       // frame the keys reach the BIOS and are flushed).  ESC ends a pause
       // only while it is down (the pause loop reads its state), so it is

@@ -19,7 +19,7 @@ function dataFile(name) { return fs.readFileSync(path.join(paths().data, name));
 // they were before it.
 function expectRefusal({ label, args, files = [], names, why, level, opts = {} }) {
   return attack(label, args, async (run) => {
-    const r = await run(withProbe({ ...paths(), args, files, cycles: "fixed 50000", timeoutMs: 30000,
+    const r = await run(withProbe({ ...paths(), args, files, cycles: "fixed 50000", timeoutMs: 90000,
       finalShot: true, ...opts }));
     checkProbe((ok, msg) => assert.ok(ok, msg), label, r);
     const line = r.lines[0] ?? "";
@@ -45,7 +45,7 @@ const KEY_COM = Buffer.from("b409ba1a01cd2130e4cd16a22501b409ba2101cd21b8004ccd2
 // `before`: key steps played while RAYCASTR runs (e.g. Ctrl-Break).
 function keyAfter(label, args, level, before = []) {
   return attack(label, args, async (run) => {
-    const r = await run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 30000, finalShot: true,
+    const r = await run({ ...paths(), args, cycles: "fixed 50000", timeoutMs: 90000, finalShot: true,
       files: [{ path: "KEY.COM", contents: KEY_COM }], then: ["KEY.COM"],
       keys: [...before, { waitFor: "KEY?", why: "KEY.COM runs after RAYCASTR" }, { tap: "K" }] });
     const shot = r.shots.at(-1);

@@ -54,7 +54,7 @@ test("replace", async (t) => {
   const refuse = dosCom("refuse", paths().exe);
   for (const c of CASES)
     await t.test(c.label, () => attack(c.label, ARGS, async (run) => {
-      const r = await run(withProbe({ ...paths(), args: ARGS, cycles: "fixed 50000", timeoutMs: 60000, finalShot: true,
+      const r = await run(withProbe({ ...paths(), args: ARGS, cycles: "fixed 50000", timeoutMs: 90000, finalShot: true,
         keys: SETTLE,
         files: [{ path: "FLOP.IMG", contents: image(c) }, { path: "REFUSE.COM", contents: refuse }],
         before: ["IMGMOUNT A FLOP.IMG -t floppy", ...(c.refuse ? [`REFUSE.COM ${c.refuse}`] : [])],

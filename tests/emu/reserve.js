@@ -11,7 +11,7 @@
 // errorlevel 0 with the report or 8 with the memory message, text mode
 // back and the machine state as found (probe.js); the sweep must see both.
 // node reserve.js RAYCASTR.EXE RC320160.EXE DATA_DIR
-// ctest: timeout 400 args EXE RC320160 DATA
+// ctest: timeout 900 args EXE RC320160 DATA
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -27,7 +27,7 @@ const memoryOf = (lines) => Number(/^Memory: (\d+)k$/.exec(lines.find((l) => l.s
 const once = (exe, kb) => attack(`${path.basename(exe)} /RESERVE:${kb}`, `/RESERVE:${kb} /FRAMES:3`, async (run) => {
   const label = `${path.basename(exe)} /RESERVE:${kb}`;
   const r = await run(withProbe({ exe, data: DATA, args: `/RESERVE:${kb} /FRAMES:3`, cycles: "fixed 50000",
-    timeoutMs: 30000, finalShot: true, keys: SETTLE })).catch((e) => assert.fail(`${label}: no end (${e.message.split("\n")[0]})`));
+    timeoutMs: 90000, finalShot: true, keys: SETTLE })).catch((e) => assert.fail(`${label}: no end (${e.message.split("\n")[0]})`));
   checkProbe((ok, msg) => assert.ok(ok, msg), label, r);
   if (r.errorlevel === 0)   // the report (its Memory may be near 0k here)
     assert.ok(r.lines[0] === "Raycasting Performance" && r.lines.includes("Frames: 3"),

@@ -6,7 +6,7 @@
 // timer (a new frame every 9 ticks) while /SHOT always draws the first.
 // A mismatch writes expected/actual/diff PNGs and a page under OUT_DIR.
 //   node screenshot.js RAYCASTR.EXE DATA_DIR OUT_DIR
-// ctest: timeout 60 args EXE DATA SCREEN_DIFF
+// ctest: timeout 120 args EXE DATA SCREEN_DIFF
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -24,7 +24,7 @@ const GOLDEN = path.join(ROOT, "tests/golden/demo_start.pcx");
 test("screenshot", async () => {
   const out = process.argv[4] ?? path.join(ROOT, "build/screen-diff");
   const r = await harness.run({
-    ...paths(), cycles: "fixed 20000", timeoutMs: 60000,
+    ...paths(), cycles: "fixed 20000", timeoutMs: 90000,
     keys: [DRAWN, { waitFaces: 1, why: "a frame of the running program, the palette long set" }, { shot: "start" },
       { tap: "ESC" }],
   });

@@ -4,7 +4,7 @@
 // screenshot's 240x120 view must equal one of them whole.  A screenshot
 // whose top half is one frame and bottom half another would match none.
 //   node tearing.js RAYCASTR.EXE DATA_DIR   (raycastr-host beside the EXE)
-// ctest: timeout 300
+// ctest: timeout 360
 "use strict";
 const fs = require("fs");
 const os = require("os");

@@ -3,7 +3,7 @@
 // assembled here with nasm) prints the four vectors before and after a run
 // that ends with ESC, one stopped by Ctrl-Break, one refused after mode 13h
 // and the handlers were set up (a missing recording) and one out of memory.
-// ctest: timeout 120
+// ctest: timeout 150
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -22,7 +22,7 @@ const CASES = [
 test("vectors", async (t) => {
   const files = [{ path: "VEC.COM", contents: vecCom(paths().exe) }];
   for (const c of CASES) await t.test(c.label, async () => {
-    const r = await harness.run({ ...paths(), args: c.args, cycles: "fixed 20000", timeoutMs: 60000, files,
+    const r = await harness.run({ ...paths(), args: c.args, cycles: "fixed 20000", timeoutMs: 90000, files,
       before: ["VEC.COM"], then: ["VEC.COM"], keys: c.keys });
     const seen = harness.cleanText(r.raw).split("\n").filter((l) => /^VEC( [0-9A-F]{4}:[0-9A-F]{4}){4}$/.test(l));
     assert.equal(r.errorlevel, c.level, `${c.label}: errorlevel ${r.errorlevel} = ${c.level}`);

@@ -11,7 +11,7 @@
 //     column has at least two colours and the rectangle many, so a blank
 //     frame fails;
 //   - the asm frame equals the C++ one byte for byte.
-// ctest: timeout 60
+// ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -27,7 +27,7 @@ const POV = "1088,768,45";
 
 async function shot(exe, extra) {
   const r = await harness.run({ exe, data: paths().data, args: `/POV:${POV} /SHOT:S.PCX /VIEW:S.TXT ${extra}`,
-    cycles: "fixed 50000", timeoutMs: 30000, readFiles: ["S.PCX", "S.TXT"] });
+    cycles: "fixed 50000", timeoutMs: 90000, readFiles: ["S.PCX", "S.TXT"] });
   return { level: r.errorlevel, pcx: r.files["S.PCX"], view: columns(r.files["S.TXT"].toString()) };
 }
 

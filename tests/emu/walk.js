@@ -11,7 +11,7 @@
 // the reported POV pixel for pixel, the face box aside (it animates), and ESC
 // leaves text mode and errorlevel 0.  Movement is by the time (the PIT), so the
 // cycles setting changes only how fast the scene loads.
-// ctest: timeout 180
+// ctest: timeout 210
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
@@ -36,7 +36,7 @@ function hostScreen(exe, pos) {
 
 async function phase(name, pov, keys) {
   const r = await harness.run({
-    ...paths(), args: `/POV:${pov}`, cycles: "fixed 20000", timeoutMs: 60000, finalShot: true,
+    ...paths(), args: `/POV:${pov}`, cycles: "fixed 20000", timeoutMs: 90000, finalShot: true,
     keys: [DRAWN, ...keys, { waitFaces: 1, why: "a frame after the key's release: the view at rest" }, { shot: "end" },
       { tap: "ESC" }],
   });

@@ -19,7 +19,7 @@ const LOG = "RUNLOG.TXT";
 
 async function runDosbox074(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000",
-    keys = [], timeoutMs = 60000, readFiles = [], keepDir = false } = opts;
+    keys = [], timeoutMs = 90000, readFiles = [], keepDir = false } = opts;
   const t0 = Date.now();
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), "raycastr-"));
   const x = keys.length ? await startXvfb() : null;

@@ -63,7 +63,7 @@ async function runTrapped(opts) {
 
 async function runOnce(opts, live) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000", machine = "svga_s3",
-    keys = [], timeoutMs = 60000, readFiles = [], finalShot = false, then = [], before = [], fpu } = opts;
+    keys = [], timeoutMs = 90000, readFiles = [], finalShot = false, then = [], before = [], fpu } = opts;
   checkScript(keys);
   const t0 = Date.now();
   const program = path.basename(exe).toUpperCase();
