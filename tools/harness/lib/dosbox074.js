@@ -15,9 +15,27 @@ const { onInterrupt } = require("./cli");
 const { dosboxConf } = require("./dosboxconf");
 
 const LOG = "RUNLOG.TXT";
+const NO_DISPLAY = "Couldn't open X11 display";
 
-
+// DOSBox's SDL now and then cannot open an Xvfb display that xdotool
+// uses ("Couldn't open X11 display": 3 to 5 starts in 10 on one live
+// display, `dosbox -c exit` in a loop; none under strace, so a race in its
+// start-up): DOSBox ends before the batch starts, nothing of the program
+// ran, and the run is made again with a new display, up to ten times.
 async function runDosbox074(opts) {
+  for (let tries = 1; ; tries++) {
+    try {
+      return await runOnce(opts);
+    } catch (e) {
+      if (!(e instanceof NoDisplay) || tries === 10) throw e;
+      console.error(`harness: ${e.message.split("\n")[0]}; running it again`);
+    }
+  }
+}
+
+class NoDisplay extends Error {}
+
+async function runOnce(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000",
     keys = [], timeoutMs = 90000, readFiles = [], keepDir = false } = opts;
   const t0 = Date.now();
@@ -37,7 +55,10 @@ async function runDosbox074(opts) {
     const seen = () => (what.step ? `the key script waited for ${what.step}; ` : "") + `seen so far:\n${readLog(dir)}`;
     const run = spawnDosbox(path.join(dir, "dosbox.conf"), timeoutMs, seen, x && x.display);
     run.done.then((log) => { what.output = log; }, () => {}).finally(() => { what.ended = true; });
-    const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN, what).catch((e) => { run.kill(); throw e; });
+    const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN, what).catch((e) => {
+      run.kill();
+      throw what.output?.includes(NO_DISPLAY) && !readLog(dir).includes(MARK_RUN) ? new NoDisplay(e.message) : e;
+    });
     const [log] = await Promise.all([run.done, played]);
     const raw = readLog(dir);
     const result = { emulator: "dosbox074", ...parseConsole(raw), raw, dosboxLog: log, shots: [], files: {} };
@@ -45,7 +66,7 @@ async function runDosbox074(opts) {
     result.wallMs = Date.now() - t0;
     return result;
   } finally {
-    if (x) x.stop();
+    if (x) await x.stop();
     if (!keepDir) fs.rmSync(dir, { recursive: true, force: true });
   }
 }

@@ -51,9 +51,16 @@ function spawnXvfb() {
     x.stderr.on("data", (d) => (err += d));
     x.stdio[3].on("data", (d) => {
       out += d;
-      if (out.includes("\n")) resolve({ display: `:${out.trim()}`, stop: () => { forget(); x.kill("SIGTERM"); } });
+      if (out.includes("\n")) resolve({ display: `:${out.trim()}`, stop });
     });
     const forget = onInterrupt(() => x.kill("SIGTERM"));     // the display ends with this process
+    // Resolves once the server has gone, so the next one starts clean.
+    const stop = () => new Promise((done) => {
+      forget();
+      if (x.exitCode !== null || x.signalCode !== null) return done();
+      x.once("exit", done);
+      x.kill("SIGTERM");
+    });
     x.on("exit", (code) => { forget(); reject(new Error(`Xvfb exited (${code}): ${err}`)); });
   });
 }
