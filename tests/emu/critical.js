@@ -12,21 +12,11 @@
 "use strict";
 const { test } = require("node:test");
 const assert = require("node:assert/strict");
-const fs = require("fs");
-const os = require("os");
-const path = require("path");
-const { execFileSync } = require("child_process");
 const { harness, paths, SETTLE } = require("./common");
 const { withProbe, checkProbe } = require("./probe");
 const { floppy } = require("./fat12");
 const { attack } = require("./observed");
-
-function critCom() {
-  const out = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "crit-")), "CRIT.COM");
-  execFileSync("nasm", ["-t", "-f", "bin", "-i", __dirname + "/", path.join(__dirname, "crit.asm"), "-o", out]);
-  return fs.readFileSync(out);
-}
-
+const { dosCom } = require("./nasm");
 
 const CASES = [
   { code: 0, why: "disk write-protected" },
@@ -34,7 +24,7 @@ const CASES = [
 ];
 
 test("critical", async (t) => {
-  const exist = Buffer.alloc(480, 7), crit = critCom();
+  const exist = Buffer.alloc(480, 7), crit = dosCom("crit", paths().exe);
   for (const c of CASES)
     await t.test(`critical error ${c.code}`, () => attack(`int 24h with code ${c.code} (CRIT.COM), -ro image`,
       "DATA\\FIG1.SCN /SHOT:A:\\EXIST.PCX", async (run) => {
