@@ -4,7 +4,9 @@
 //         cycles, keys (script, see keys.js), timeoutMs, readFiles,
 //         finalShot, onOutput, files ([{path, contents}] added to C:);
 //         DOSBox-X only: machine ([dosbox] machine=, default svga_s3), then
-//         (command lines run after the program, see batch.js)
+//         (command lines run after the program, see batch.js), layout (the
+//         view and face boxes the picture waits read, picture.js; default
+//         the EXE's layout.json)
 //   result: title (RAYCASTR's title line, batch.js), lines (the program's other console lines), errorlevel, shellContinued,
 //           raw, files {name: Buffer}, shots [{name, width, height, data}],
 //           frameSizes (DOSBox-X), wallMs
