@@ -37,8 +37,17 @@ function sample(file, intro, indented) {
 // stage's share).
 const STAGE = /^( *\w+): +(\d+\.\d\d) ms\/frame +(\d+)%$/;
 const STARTUP = /^(Start-up): (\d+\.\d\d) s$/;
-const timed = (l) => STAGE.exec(l) ?? STARTUP.exec(l);
+// Ticks are the walk's whole BIOS ticks: where its start falls against the
+// 18.2 Hz tick moves between runs as Start-up does, so a walk that ends
+// near a tick counts one more or one less; Frame rate and Shown, Frames
+// over Ticks, then move by one tick's share of the rate.
+const TICKS = /^( Ticks): (\d+)$/;
+const RATE = /^(Frame rate|Shown): +(\d+\.\d\d) f\/s$/;
+const timed = (l) => STAGE.exec(l) ?? STARTUP.exec(l) ?? TICKS.exec(l) ?? RATE.exec(l);
 const stageless = (l) => timed(l)?.[1] ?? l;
+const ticksOf = (lines) => Number(lines.map((l) => TICKS.exec(l)).find(Boolean)?.[2]);
+// Two rates within one tick's share of the rate (and the last digit).
+const sameRate = (a, b, ticks) => Math.abs(a - b) <= b / ticks + 0.01;
 
 test("sample report", async () => {
   const bench = (args) => harness.run({ ...paths(), args, cycles: "fixed 3000", timeoutMs: 300000 });
@@ -48,17 +57,20 @@ test("sample report", async () => {
     ["dist/README.TXT", "After ESC (or /FRAMES:n) RAYCASTR returns", true]]) {
     const shown = sample(file, intro, indented);
     assert.deepEqual(shown.map(stageless), printed.map(stageless), `${file}'s sample report is what RAYCASTR /BENCH prints (DOSBox-X, fixed 3000)`);
+    const ticks = ticksOf(printed);
     shown.forEach((l, i) => {
       const [a, b] = [timed(l), timed(printed[i])];
-      if (a) assert.ok(Math.abs(a[2] - b[2]) <= 0.05 && Math.abs((a[3] ?? 0) - (b[3] ?? 0)) <= 1, `${file}: "${l}" within 0.05, 1 % of "${printed[i]}"`);
+      if (TICKS.test(l)) assert.ok(Math.abs(a[2] - b[2]) <= 1, `${file}: "${l}" within one tick of "${printed[i]}"`);
+      else if (RATE.test(l)) assert.ok(sameRate(+a[2], +b[2], ticks), `${file}: "${l}" within one tick's share of "${printed[i]}"`);
+      else if (a) assert.ok(Math.abs(a[2] - b[2]) <= 0.05 && Math.abs((a[3] ?? 0) - (b[3] ?? 0)) <= 1, `${file}: "${l}" within 0.05, 1 % of "${printed[i]}"`);
     });
   }
   const fps = (r) => /^Frame rate: +(\d+\.\d\d) f\/s$/m.exec(r.lines.join("\n"))?.[1];
   const m = /`\/VSYNC`: (\d+\.\d\d) f\/s instead of (\d+\.\d\d)\b/.exec(fs.readFileSync(path.join(ROOT, "README.md"), "utf8"));
   // The retrace waits follow the emulator's display timing, so /VSYNC's
   // rate moves between runs (27.01 to 27.12 seen): within 2 %.
-  assert.ok(m && Math.abs(m[1] / fps(vsync) - 1) <= 0.02 && m[2] === fps(plain),
-    `README.md's "/VSYNC: ${m?.[1]} f/s instead of ${m?.[2]}" = /BENCH /VSYNC ${fps(vsync)} (within 2 %), /BENCH ${fps(plain)}`);
+  assert.ok(m && Math.abs(m[1] / fps(vsync) - 1) <= 0.02 && sameRate(+m[2], +fps(plain), ticksOf(plain.lines)),
+    `README.md's "/VSYNC: ${m?.[1]} f/s instead of ${m?.[2]}" = /BENCH /VSYNC ${fps(vsync)} (within 2 %), /BENCH ${fps(plain)} (within a tick)`);
 });
 
 test("readme", async () => {
