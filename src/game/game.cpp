@@ -261,16 +261,19 @@ bool any_key_hit()
 }
 
 // Pause: nothing moves, is drawn or is timed until a key is pressed (Pause
-// again or any other; ESC then ends the walk as always).  Returns the ticks
-// it lasted; the mouse's motion meanwhile is dropped.
-u32 pause(Session *s)
+// again or any other).  ESC pressed, even let go at once, ends the walk as
+// always: false.  The ticks it lasted go to *paused; the mouse's motion
+// meanwhile is dropped.
+bool pause(Session *s, u32 *paused)
 {
     u32 from = plat::ticks(), clock = plat::clock();
     any_key_hit(); // old hits (the arrows are read as held, their hits never)
-    while (!any_key_hit() && !plat::key_down(key::ESC)) poll_break();
+    bool esc = false;
+    while (!any_key_hit() && !(esc = plat::key_hit(key::ESC))) poll_break();
     plat::mouse_motion();
     s->last_clock += plat::clock() - clock; // the pause is no movement
-    return plat::ticks() - from;
+    *paused += plat::ticks() - from;
+    return !esc;
 }
 
 // The seed's EventLoop: input, movement, one frame, until ESC (or the end
@@ -313,7 +316,7 @@ Stats event_loop(Engine *e, Session *s)
             save_or_quit(e, name);
         }
         s->logged(st.frames, e->pov);
-        if (plat::key_hit(key::PAUSE)) st.paused += pause(s);
+        if (plat::key_hit(key::PAUSE) && !pause(s, &st.paused)) break;
     }
     st.ticks = plat::ticks() - start - st.paused;
     st.shown = beam.shown;

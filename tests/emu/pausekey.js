@@ -9,6 +9,9 @@
 // go on matching E1 1D 45 E1 9D C5, and the ESC after the burst must end
 // the run (before the fix a lone E1 dropped the next five bytes whatever
 // they were, and the ESC was lost).
+// ESC tapped while paused ends the run, as ESC does while playing (the
+// pause loop once read ESC's state, not its hit: a tap was missed and the
+// program stayed paused).
 // ctest: timeout 120
 "use strict";
 const { test } = require("node:test");
@@ -35,15 +38,30 @@ test("pausekey", async (t) => {
     const r = await harness.run({
       ...paths(), args: "/POV:224,288,0", cycles: "fixed 1000", timeoutMs: 90000,
       // The burst follows frames of the running program (before its first
-      // frame the keys reach the BIOS and are flushed).  ESC ends a pause
-      // only while it is down (the pause loop reads its state), so it is
-      // held, for host time on purpose: under the emulated keyboard's 500 ms
-      // typematic delay (a repeat would hide a dropped make code), which
-      // host time keeps, as the emulator at fixed cycles never runs ahead of
-      // real time; held until the run ended, it would repeat.
-      keys: [DRAWN, RUNNING, ...burst, { hold: "ESC", ms: 150 }],
+      // frame the keys reach the BIOS and are flushed); ESC is tapped, so
+      // no typematic repeat can stand in for a dropped make code.
+      keys: [DRAWN, RUNNING, ...burst, { tap: "ESC" }],
     }).catch((e) => assert.fail(`the ESC after the burst was lost, the run never ended: ${e.message.split("\n")[0]}`));
     assert.equal(r.errorlevel, 0, `the ESC after the burst ended the run: errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
     checkReport(r.lines);
+  });
+  // The pause must have begun before ESC comes, which only the report
+  // tells (a paused program draws nothing): the report's Paused ticks.  A
+  // host too busy to have run the Pause before ESC shows none; then the
+  // case is tried again, the wait longer.
+  await t.test("ESC tapped while paused", async () => {
+    let paused = 0, tried = [];
+    for (const ms of [500, 2000, 8000]) {
+      const r = await harness.run({
+        ...paths(), args: "/POV:224,288,0", cycles: "fixed 3000", timeoutMs: 90000,
+        keys: [DRAWN, RUNNING, { tap: "PAUSE" }, { wait: ms }, { tap: "ESC" }],
+      }).catch((e) => assert.fail(`ESC tapped while paused was missed, the run never ended: ${e.message.split("\n")[0]}`));
+      assert.equal(r.errorlevel, 0, `ESC ended the paused run: errorlevel ${r.errorlevel}, ${JSON.stringify(r.lines)}`);
+      checkReport(r.lines);
+      paused = +(/^Paused: (\d+) ticks/m.exec(r.lines.join("\n"))?.[1] ?? 0);
+      tried.push(`${ms} ms: ${paused} ticks`);
+      if (paused > 0) break;
+    }
+    assert.ok(paused > 0, `the pause began before ESC in one of the tries (${tried.join(", ")})`);
   });
 });
