@@ -33,9 +33,9 @@ test("tearing", async () => {
   const check = (ok, msg) => assert.ok(ok, msg);
   const { exe, data } = paths();
   const host = path.join(path.dirname(path.resolve(exe)), "raycastr-host");
-  // One screenshot after each new picture the emulator shows (a refresh of
-  // its VGA that changed): every one a screen as it was displayed.
-  const burst = Array.from({ length: SHOTS }, (_, i) => [{ shot: `s${i}` }, { waitFrames: 1, why: "the next picture while turning" }]).flat();
+  // Each new picture the emulator shows (a refresh of its VGA that
+  // changed), copied as it came: every one a screen as it was displayed.
+  const burst = Array.from({ length: SHOTS }, (_, i) => ({ picture: `s${i}`, why: "the next picture while turning" }));
   const r = await harness.run({ exe, data, args: "/LOG:POV.TXT", cycles: "fixed 3000", timeoutMs: 200000,
     readFiles: ["POV.TXT"],
     keys: [DRAWN, { press: "RIGHT" }, { waitViews: 1, why: "RIGHT turned the view" }, ...burst,

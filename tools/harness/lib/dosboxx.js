@@ -111,6 +111,7 @@ class Session {
     });
     ci.events().onFrame((rgb) => {
       this.picture.frame(rgb);
+      if (this.take) this.take(rgb);
       this.advanced();
     });
     ci.events().onFrameSize((w, h) => {
@@ -131,6 +132,25 @@ class Session {
     return { name, width: img.width, height: img.height, data: img.data };
   }
 
+  // The next picture the emulator sends, copied (RGBA) as it comes: the
+  // screen at the end of one emulated refresh.  A screenshot asked for after
+  // a picture can hold lines of the next refresh when the host is busy.
+  async nextPicture(s) {
+    let got = null;
+    this.take = (rgb) => {
+      const width = this.ci.width(), height = this.ci.height(), data = Buffer.alloc(width * height * 4, 255);
+      for (let i = 0, o = 0; i < width * height * 3; i += 3, o += 4) {
+        data[o] = rgb[i];
+        data[o + 1] = rgb[i + 1];
+        data[o + 2] = rgb[i + 2];
+      }
+      got = { name: s.picture, width, height, data };
+      this.take = null;
+    };
+    await this.until(s, "the next picture from the emulator", () => got !== null || this.exited());
+    if (got) this.shots.push(got);
+  }
+
   async play(script) {
     for (const s of script) {
       this.step = s;
@@ -148,6 +168,7 @@ class Session {
       else if ("waitFaces" in s) await this.faces(s, s.waitFaces);
       else if ("waitFrames" in s) await this.frames(s, s.waitFrames);
       else if ("mouse" in s) this.ci.sendMouseRelativeMotion(s.mouse[0], s.mouse[1]);
+      else if ("picture" in s) await this.nextPicture(s);
       else this.shots.push(await this.shot(s.shot));
     }
     this.step = null;

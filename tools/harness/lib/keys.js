@@ -6,7 +6,7 @@
 //   {"hold": K, "views": N | "faces": N | "shows": "text" | "ms": N}
 //   {"waitFor": "text"} {"waitFile": "NAME"} {"waitVideo": "640x400"}
 //   {"waitDrawn": true} {"waitViews": N} {"waitFaces": N} {"waitFrames": N}
-//   {"wait": N} (host milliseconds) {"shot": "name"}
+//   {"wait": N} (host milliseconds) {"shot": "name"} {"picture": "name"} (the next picture, as it came)
 //   {"mouse": [dx, dy]} (DOSBox-X: the mouse moved by dx, dy, what its int 33h driver counts)
 // Waits end on the emulator's progress (docs/harness.md, picture.js), each
 // with "why": the reason its failure message gives, and "within": a bound
@@ -36,7 +36,7 @@ function keyCode(k) {
 }
 
 const STEP_KINDS = ["press", "release", "tap", "chord", "hold", "wait", "waitFor", "waitFile", "waitVideo", "waitDrawn",
-  "waitViews", "waitFaces", "waitFrames", "shot", "mouse"];
+  "waitViews", "waitFaces", "waitFrames", "shot", "picture", "mouse"];
 const HOLD_UNTIL = ["views", "faces", "shows", "ms"];
 const WAIT_BOUND_MS = 120000;
 
