@@ -80,7 +80,13 @@ async function runOnce(opts, live) {
     await withTimeout(played.then(() => run.ended), timeoutMs, () => run.where());
     const result = { emulator: "dosbox-x", ...parseConsole(run.raw), raw: run.raw,
       shots: run.shots, frameSizes: run.frameSizes, files: {} };
-    if (finalShot) result.shots.push(await run.shot("final"));
+    // The final screenshot after two more pictures: the emulator shows the
+    // batch's end (text mode, its cursor blinking) a refresh or two after
+    // the program has left, sooner or later than the host sees the end.
+    if (finalShot) {
+      await run.frames({ why: "the final screenshot shows the screen after the batch's end" }, 2);
+      result.shots.push(await run.shot("final"));
+    }
     for (const name of readFiles) result.files[name] = await readBack(ci, name);
     result.wallMs = Date.now() - t0;
     return result;
