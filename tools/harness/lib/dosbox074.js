@@ -15,27 +15,8 @@ const { onInterrupt } = require("./cli");
 const { dosboxConf } = require("./dosboxconf");
 
 const LOG = "RUNLOG.TXT";
-const NO_DISPLAY = "Couldn't open X11 display";
 
-// DOSBox's SDL now and then cannot open an Xvfb display that xdotool
-// uses ("Couldn't open X11 display": 3 to 5 starts in 10 on one live
-// display, `dosbox -c exit` in a loop; none under strace, so a race in its
-// start-up): DOSBox ends before the batch starts, nothing of the program
-// ran, and the run is made again with a new display, up to ten times.
 async function runDosbox074(opts) {
-  for (let tries = 1; ; tries++) {
-    try {
-      return await runOnce(opts);
-    } catch (e) {
-      if (!(e instanceof NoDisplay) || tries === 10) throw e;
-      console.error(`harness: ${e.message.split("\n")[0]}; running it again`);
-    }
-  }
-}
-
-class NoDisplay extends Error {}
-
-async function runOnce(opts) {
   const { exe, args = "", cputype = "386", cycles = "fixed 3000",
     keys = [], timeoutMs = 90000, readFiles = [], keepDir = false } = opts;
   const t0 = Date.now();
@@ -57,7 +38,7 @@ async function runOnce(opts) {
     run.done.then((log) => { what.output = log; }, () => {}).finally(() => { what.ended = true; });
     const played = x && playX(x.display, keys, () => readLog(dir), MARK_RUN, what).catch((e) => {
       run.kill();
-      throw what.output?.includes(NO_DISPLAY) && !readLog(dir).includes(MARK_RUN) ? new NoDisplay(e.message) : e;
+      throw e;
     });
     const [log] = await Promise.all([run.done, played]);
     const raw = readLog(dir);

@@ -30,9 +30,7 @@ function missingTools() {
 }
 
 // Starts Xvfb on the first free display (-displayfd reports its number)
-// and returns once the display answers a client: with other work on the
-// machine DOSBox, started at the report alone, once said "Couldn't open X11
-// display".
+// and returns once the display answers a client.
 async function startXvfb() {
   const x = await spawnXvfb();
   const deadline = Date.now() + 60000;     // an end to a server that never answers, no speed guess
@@ -43,9 +41,15 @@ async function startXvfb() {
   return x;
 }
 
+// -noreset: an X server resets when its last client leaves (the readiness
+// probe's xdotool above, DOSBox at its exit) and refuses a client that
+// connects meanwhile: DOSBox's "Couldn't open X11 display" (6 starts in 20
+// beside two CPU-bound loops, `dosbox -c exit` in a loop on one display;
+// 0 in 20 with -noreset) and xdotool's "Can't open display" for the key-up
+// after the program has ended.
 function spawnXvfb() {
   return new Promise((resolve, reject) => {
-    const x = spawn("Xvfb", ["-displayfd", "3", "-screen", "0", "800x600x24", "-nolisten", "tcp"],
+    const x = spawn("Xvfb", ["-displayfd", "3", "-screen", "0", "800x600x24", "-nolisten", "tcp", "-noreset"],
       { stdio: ["ignore", "ignore", "pipe", "pipe"] });
     let out = "", err = "";
     x.stderr.on("data", (d) => (err += d));
